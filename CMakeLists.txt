@@ -40,6 +40,12 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(cli)
+# The service and the client (each folder carries its own find_package calls).
+foreach(dir proto server client)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
 if(MURK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

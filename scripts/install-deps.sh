@@ -11,6 +11,11 @@ packages=(
   libbenchmark-dev     # bench/
   libopenimageio-dev   # EXR and PNG output (core/image only)
   libopencv-dev        # the client's tracker; in tests only the camera model's check against cv::undistortPoints
+  libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc  # the service (proto/, server/, client/)
+  libsqlite3-dev       # the server's volume catalogue
+  libssl-dev openssl   # TLS: test certificates for the server
+  nlohmann-json3-dev   # ground-truth and report JSON (client/)
+  clang-14 libclang-rt-14-dev  # libFuzzer for the request-conversion fuzz target
 )
 
 missing=()

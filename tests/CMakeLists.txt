@@ -11,3 +11,8 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(cli)
+foreach(dir server client)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
