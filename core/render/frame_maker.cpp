@@ -9,8 +9,6 @@
 
 namespace murk::render {
 
-namespace {
-
 Intrinsics intrinsics_of(const scene::CameraDesc& c) {
   Intrinsics k = c.fov_deg ? Intrinsics::from_fov(c.width, c.height, *c.fov_deg) : Intrinsics{};
   if (!c.fov_deg) {
@@ -49,6 +47,24 @@ Trajectory trajectory_of(const scene::SceneDesc& s, const scene::TrajectoryDesc&
   throw std::invalid_argument("unknown trajectory kind");
 }
 
+Camera camera_of(const scene::CameraDesc& c, double water_index) {
+  return Camera(intrinsics_of(c), c.flat_port, water_index, c.vignetting);
+}
+
+CameraMount mount_of(const scene::CameraDesc& c) { return {c.offset, c.tilt_deg}; }
+
+std::vector<Pose> frame_poses(const scene::SceneDesc& s, const scene::TrajectoryDesc& t) {
+  const Trajectory traj = trajectory_of(s, t);
+  std::vector<Pose> poses = traj.sample(t.frame_rate);
+  if (t.duration_s) {
+    const double end = traj.start() + *t.duration_s;
+    while (!poses.empty() && poses.back().t > end + 1e-9) poses.pop_back();
+  }
+  return poses;
+}
+
+namespace {
+
 double gaussian(scene::SplitMix64& rng) {
   const double u1 = std::max(rng.uniform(), 1e-300), u2 = rng.uniform();
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
@@ -80,9 +96,8 @@ void add_sensor_noise(DevelopedFrame& f, double full_well, double read_noise, st
 FrameMaker::FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDesc& desc, int threads)
     : volume_(volume), desc_(desc), field_(volume), threads_(threads) {
   const auto& c = desc.camera;
-  camera_ = Camera(intrinsics_of(c), c.flat_port, volume.scene.domain.water_index, c.vignetting);
-  mount_.offset = c.offset;
-  mount_.tilt_deg = c.tilt_deg;
+  camera_ = camera_of(c, volume.scene.domain.water_index);
+  mount_ = mount_of(c);
   const auto& wl = volume.scene.wavelengths;
   sensor_ = c.sensor == "mono_machine_vision" ? spectral::mono_machine_vision_sensor(wl) : spectral::cie_srgb_sensor(wl);
   exposure_.exposure_s = c.exposure_s;
@@ -93,12 +108,7 @@ FrameMaker::FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDe
         exposure_.white_balance = spectral::white_balance_gains(sensor_, lamp->spectrum.band_integrals(wl));
         break;
       }
-  const Trajectory traj = trajectory_of(volume.scene, desc.trajectory);
-  poses_ = traj.sample(desc.trajectory.frame_rate);
-  if (desc.trajectory.duration_s) {
-    const double end = traj.start() + *desc.trajectory.duration_s;
-    while (!poses_.empty() && poses_.back().t > end + 1e-9) poses_.pop_back();
-  }
+  poses_ = frame_poses(volume.scene, desc.trajectory);
 }
 
 Frame FrameMaker::render(int index) const {

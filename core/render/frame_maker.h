@@ -35,6 +35,15 @@ struct Frame {
   GroundTruth truth;
 };
 
+// What a render file describes, as FrameMaker builds it (the Monte Carlo
+// reference films the same camera along the same poses).
+Intrinsics intrinsics_of(const scene::CameraDesc& camera);
+Camera camera_of(const scene::CameraDesc& camera, double water_index);
+CameraMount mount_of(const scene::CameraDesc& camera);
+Trajectory trajectory_of(const scene::SceneDesc& scene, const scene::TrajectoryDesc& trajectory);
+// The trajectory sampled at its frame rate and cut after its duration.
+std::vector<Pose> frame_poses(const scene::SceneDesc& scene, const scene::TrajectoryDesc& trajectory);
+
 class FrameMaker {
  public:
   // Throws std::invalid_argument when the trajectory cannot be built for this scene.
