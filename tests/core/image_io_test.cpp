@@ -30,7 +30,8 @@ TEST(ImageIo, Png16AndExrRoundTrip) {
   std::vector<float> f(3 * 2 * 2);
   for (auto& v : f) v = std::uniform_real_distribution<float>(-1e3f, 1e3f)(rng);
   const FloatImage b = decode_float_image(encode_exr(3, 2, {"400nm", "420nm"}, f), "exr");
-  EXPECT_EQ(b.channel_names, (std::vector<std::string>{"400nm", "420nm"})  // EXR keeps channels sorted by name);
+  // EXR keeps channels sorted by name; these already are.
+  EXPECT_EQ(b.channel_names, (std::vector<std::string>{"400nm", "420nm"}));
   EXPECT_EQ(b.pixels, f);
 }
 
