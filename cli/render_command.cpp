@@ -83,9 +83,7 @@ int render_command(const Args& args) {
     const int w = f.image.width, h = f.image.height, c = f.image.channels;
     std::snprintf(name, sizeof name, "frame_%05d.png", i);
     if (desc.camera.bits == 16) {
-      std::vector<std::uint16_t> p16(f.image.linear.size());
-      for (std::size_t k = 0; k < p16.size(); ++k) p16[k] = spectral::quantize(spectral::srgb_encode(f.image.linear[k]), 16);
-      image::write_png16(out_dir + "/" + name, w, h, c, p16);
+      image::write_png16(out_dir + "/" + name, w, h, c, render::encode_srgb16(f.image));
     } else {
       image::write_png8(out_dir + "/" + name, w, h, c, render::encode_srgb8(f.image));
     }

@@ -90,4 +90,11 @@ std::vector<std::uint8_t> encode_srgb8(const DevelopedFrame& f) {
   return out;
 }
 
+std::vector<std::uint16_t> encode_srgb16(const DevelopedFrame& f) {
+  std::vector<std::uint16_t> out(f.linear.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = static_cast<std::uint16_t>(spectral::quantize(spectral::srgb_encode(f.linear[i]), 16));
+  return out;
+}
+
 }  // namespace murk::render

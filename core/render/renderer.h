@@ -50,5 +50,6 @@ double auto_exposure_gain(const DevelopedFrame& frame, double percentile = 0.99,
 
 // sRGB-encoded 8-bit pixels (linear values clipped at 1).
 std::vector<std::uint8_t> encode_srgb8(const DevelopedFrame& frame);
+std::vector<std::uint16_t> encode_srgb16(const DevelopedFrame& frame);
 
 }  // namespace murk::render
