@@ -12,6 +12,7 @@ endif()
 option(MURK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MURK_BUILD_TESTS "Build the unit tests" ON)
 option(MURK_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(MURK_BUILD_CLIENT "Build the tracker client in client/" ON)
 
 # Warning flags travel with this INTERFACE target; every murk target links it.
 add_library(murk_warnings INTERFACE)
@@ -42,7 +43,7 @@ add_subdirectory(core)
 add_subdirectory(cli)
 # The service and the client (each folder carries its own find_package calls).
 foreach(dir proto server client)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt AND (MURK_BUILD_CLIENT OR NOT dir STREQUAL "client"))
     add_subdirectory(${dir})
   endif()
 endforeach()
