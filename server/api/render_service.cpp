@@ -1,0 +1,242 @@
+#include "murk/server/api/render_service.h"
+
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "murk/core/render/frame_maker.h"
+
+namespace murk::server {
+
+namespace {
+
+// Frames from the render pool to the gRPC thread, at most `capacity` ahead.
+class FrameChannel {
+ public:
+  explicit FrameChannel(std::size_t capacity) : capacity_(capacity) {}
+
+  // Producer. False when the consumer has gone: stop rendering.
+  bool push(std::unique_ptr<v1::RenderedFrame> f) {
+    std::unique_lock lock(mutex_);
+    space_.wait(lock, [&] { return stop_ || items_.size() < capacity_; });
+    if (stop_) return false;
+    items_.push_back(std::move(f));
+    ready_.notify_one();
+    return true;
+  }
+  void close(grpc::Status status) {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+    status_ = std::move(status);
+    ready_.notify_all();
+  }
+  bool stopped() const {
+    std::lock_guard lock(mutex_);
+    return stop_;
+  }
+
+  // Consumer: a frame, or nullptr after a timeout (frame stays pending) or at
+  // the end (then done() is true).
+  std::unique_ptr<v1::RenderedFrame> pop(int timeout_ms) {
+    std::unique_lock lock(mutex_);
+    ready_.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] { return closed_ || !items_.empty(); });
+    if (items_.empty()) return nullptr;
+    auto f = std::move(items_.front());
+    items_.pop_front();
+    space_.notify_one();
+    return f;
+  }
+  bool done() const {
+    std::lock_guard lock(mutex_);
+    return closed_ && items_.empty();
+  }
+  grpc::Status status() const {
+    std::lock_guard lock(mutex_);
+    return status_;
+  }
+  void stop() {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    space_.notify_all();
+  }
+  // Blocks until the producer has closed the channel.
+  void wait_closed() {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return closed_; });
+  }
+
+ private:
+  std::size_t capacity_;
+  mutable std::mutex mutex_;
+  std::condition_variable ready_, space_;
+  std::deque<std::unique_ptr<v1::RenderedFrame>> items_;
+  bool closed_ = false, stop_ = false;
+  grpc::Status status_;
+};
+
+// Holds one of the server's stream slots for its lifetime.
+class StreamSlot {
+ public:
+  StreamSlot(Counters& c, int limit) : c_(c) {
+    if (++c_.active_streams > limit) {
+      --c_.active_streams;
+      throw RequestError(RequestError::Kind::resource_exhausted,
+                         "the server is already rendering " + std::to_string(limit) + " streams; try again later");
+    }
+  }
+  ~StreamSlot() { --c_.active_streams; }
+  StreamSlot(const StreamSlot&) = delete;
+  StreamSlot& operator=(const StreamSlot&) = delete;
+
+ private:
+  Counters& c_;
+};
+
+struct Range {
+  int first = 0, end = 0;
+};
+
+Range frame_range(int frames, int first, int max_frames, const Limits& limits) {
+  if (first < 0 || (frames > 0 && first >= frames))
+    throw RequestError(RequestError::Kind::invalid_argument,
+                       "first_frame: must be in [0, " + std::to_string(frames) + "), got " + std::to_string(first));
+  if (max_frames < 0)
+    throw RequestError(RequestError::Kind::invalid_argument,
+                       "max_frames: must be >= 0, got " + std::to_string(max_frames));
+  const int end = max_frames > 0 ? std::min(frames, first + max_frames) : frames;
+  if (end - first > limits.max_frames)
+    throw RequestError(RequestError::Kind::resource_exhausted,
+                       "render: " + std::to_string(end - first) + " frames is more than this server's limit of " +
+                           std::to_string(limits.max_frames) + " per request (use first_frame and max_frames)");
+  return {first, end};
+}
+
+}  // namespace
+
+grpc::Status RenderService::RenderTrajectory(grpc::ServerContext* context, const v1::RenderTrajectoryRequest* request,
+                                             grpc::ServerWriter<v1::RenderTrajectoryResponse>* writer) {
+  CallGuard guard(env_, context, "RenderTrajectory");
+  int sent = 0;
+  return guard.run(
+      [&] {
+        const std::string id = volume_id(request->volume(), "volume");
+        const scene::RenderDesc desc = render_desc(*request, limits_);
+        StreamSlot slot(counters_, limits_.max_streams);
+        auto volume = store_.load(id);
+        auto channel = std::make_shared<FrameChannel>(2);
+        const v1::RenderTrajectoryRequest req = *request;
+        Counters& counters = counters_;
+        const Limits& limits = limits_;
+        const int threads = threads_;
+        pool_.submit([channel, volume, desc, req, &counters, &limits, threads] {
+          grpc::Status status;
+          try {
+            const render::FrameMaker maker(*volume, desc, threads);
+            const Range range = frame_range(maker.frames(), req.first_frame(), req.max_frames(), limits);
+            for (int i = range.first; i < range.end && !channel->stopped(); ++i) {
+              auto f = std::make_unique<v1::RenderedFrame>();
+              to_proto(maker.render(i), *volume, desc, req.encoding(), req.include_mask(), req.include_depth(),
+                       maker.frames(), *f);
+              ++counters.frames_rendered;
+              if (!channel->push(std::move(f))) break;
+            }
+          } catch (const RequestError& e) {
+            status = grpc::Status(e.kind() == RequestError::Kind::resource_exhausted ? grpc::RESOURCE_EXHAUSTED
+                                                                                      : grpc::INVALID_ARGUMENT,
+                                  e.what());
+          } catch (const std::invalid_argument& e) {
+            status = grpc::Status(grpc::INVALID_ARGUMENT, e.what());
+          } catch (const std::exception& e) {
+            status = grpc::Status(grpc::INTERNAL, e.what());
+          }
+          channel->close(status);
+        });
+        grpc::Status result;
+        for (;;) {
+          if (context->IsCancelled()) {
+            result = grpc::Status(grpc::CANCELLED, "the stream was cancelled or its deadline passed");
+            break;
+          }
+          auto f = channel->pop(100);
+          if (!f) {
+            if (channel->done()) {
+              result = channel->status();
+              break;
+            }
+            continue;
+          }
+          v1::RenderTrajectoryResponse msg;
+          msg.set_allocated_frame(f.release());
+          if (!writer->Write(msg)) {
+            result = grpc::Status(grpc::CANCELLED, "the client went away");
+            break;
+          }
+          ++sent;
+        }
+        // The job holds the volume and the channel; the slot is freed only
+        // when it has stopped, so the stream limit bounds the render work.
+        channel->stop();
+        channel->wait_closed();
+        return result;
+      },
+      [&] { return "\"volume\":" + Log::quote(request->volume()) + ",\"frames_sent\":" + std::to_string(sent); });
+}
+
+grpc::Status RenderService::RenderFrame(grpc::ServerContext* context, const v1::RenderFrameRequest* request,
+                                        v1::RenderFrameResponse* response) {
+  CallGuard guard(env_, context, "RenderFrame");
+  return guard.run([&] {
+    const std::string id = volume_id(request->volume(), "volume");
+    const scene::RenderDesc desc = render_desc(*request, limits_);
+    StreamSlot slot(counters_, limits_.max_streams);
+    auto volume = store_.load(id);
+    auto channel = std::make_shared<FrameChannel>(1);
+    const v1::RenderFrameRequest req = *request;
+    Counters& counters = counters_;
+    const Limits& limits = limits_;
+    const int threads = threads_;
+    pool_.submit([channel, volume, desc, req, &counters, &limits, threads] {
+      grpc::Status status;
+      try {
+        const render::FrameMaker maker(*volume, desc, threads);
+        const Range range = frame_range(maker.frames(), req.index(), 1, limits);
+        auto f = std::make_unique<v1::RenderedFrame>();
+        if (!channel->stopped()) {
+          to_proto(maker.render(range.first), *volume, desc, req.encoding(), req.include_mask(), req.include_depth(),
+                   maker.frames(), *f);
+          ++counters.frames_rendered;
+          channel->push(std::move(f));
+        }
+      } catch (const RequestError& e) {
+        status = grpc::Status(grpc::INVALID_ARGUMENT, std::string(e.what()));
+      } catch (const std::invalid_argument& e) {
+        status = grpc::Status(grpc::INVALID_ARGUMENT, e.what());
+      } catch (const std::exception& e) {
+        status = grpc::Status(grpc::INTERNAL, e.what());
+      }
+      channel->close(status);
+    });
+    grpc::Status result;
+    for (;;) {
+      if (context->IsCancelled()) {
+        result = grpc::Status(grpc::CANCELLED, "the call was cancelled or its deadline passed");
+        break;
+      }
+      if (auto f = channel->pop(100)) {
+        response->set_allocated_frame(f.release());
+        break;
+      }
+      if (channel->done()) {
+        result = channel->status();
+        break;
+      }
+    }
+    channel->stop();
+    channel->wait_closed();
+    return result;
+  });
+}
+
+}  // namespace murk::server
