@@ -19,7 +19,7 @@ struct ReferenceOptions {
   std::uint64_t seed = 1;
   long long paths = 200000;  // per estimate and band
   int batches = 20;
-  int threads = 0;           // 0: all cores
+  int threads = 0;  // 0: all cores
   int max_depth = 10000;
 };
 
@@ -37,6 +37,7 @@ struct ReferenceProbe {
 };
 
 ReferenceProbe reference_probe(const scene::SceneDesc& scene, const Eigen::Vector3d& point,
-                               const std::vector<Eigen::Vector3d>& directions, const ReferenceOptions& options);
+                               const std::vector<Eigen::Vector3d>& directions,
+                               const ReferenceOptions& options);
 
 }  // namespace murk::reference

@@ -37,3 +37,11 @@ set_tests_properties(cli.reference_json PROPERTIES PASS_REGULAR_EXPRESSION "\"e_
 add_test(NAME cli.render COMMAND murk render ${small_volume} --trajectory ${CMAKE_SOURCE_DIR}/tests/data/small_pass.render.yaml
          -o ${CMAKE_CURRENT_BINARY_DIR}/small_frames --quiet)
 set_tests_properties(cli.render PROPERTIES FIXTURES_REQUIRED small_volume PASS_REGULAR_EXPRESSION "3 frames")
+add_test(NAME cli.reference_frame
+         COMMAND murk reference ${CMAKE_SOURCE_DIR}/tests/data/small_coastal.yaml --camera ${CMAKE_SOURCE_DIR}/tests/data/small_pass.render.yaml
+                 --frame 1 --paths-per-pixel 2 -o ${CMAKE_CURRENT_BINARY_DIR}/small_reference.exr)
+set_tests_properties(cli.reference_frame PROPERTIES PASS_REGULAR_EXPRESSION "48x36, 11 bands, 2 paths per pixel")
+add_test(NAME cli.reference_frame_out_of_range
+         COMMAND murk reference ${CMAKE_SOURCE_DIR}/tests/data/small_coastal.yaml --camera ${CMAKE_SOURCE_DIR}/tests/data/small_pass.render.yaml
+                 --frame 9 -o ${CMAKE_CURRENT_BINARY_DIR}/x.exr)
+set_tests_properties(cli.reference_frame_out_of_range PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,399 @@
+#include "murk/core/reference/tracer.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <limits>
+#include <numbers>
+
+#include "murk/core/optics/water_iop.h"
+#include "murk/core/solver/march.h"
+
+namespace murk::reference {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// A direction at angle acos(mu) from `axis`, azimuth uniform.
+Vec3 around(const Vec3& axis, double mu, double u) {
+  const Vec3 a = std::abs(axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 t = axis.cross(a).normalized();
+  const Vec3 b = axis.cross(t);
+  const double s = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+  const double phi = 2.0 * kPi * u;
+  return (mu * axis + s * (std::cos(phi) * t + std::sin(phi) * b)).normalized();
+}
+
+BandWater::Part part_of(const optics::WaterIop& w, int band) {
+  return {w.sigma_a[band], w.sigma_s[band], w.phase[static_cast<std::size_t>(band)]};
+}
+}  // namespace
+
+AngleSampler::AngleSampler(const optics::PhaseFunction& phase) {
+  // 0, then 1e-7 ... 0.1 rad log-spaced, then linear to pi.
+  theta_.push_back(0.0);
+  for (int i = 0; i <= 240; ++i) theta_.push_back(1e-7 * std::pow(1e6, i / 240.0));
+  for (int i = 1; i <= 240; ++i) theta_.push_back(0.1 + (kPi - 0.1) * i / 240.0);
+  cdf_.assign(theta_.size(), 0.0);
+  for (std::size_t i = 1; i < theta_.size(); ++i) {
+    const double mid = i == 1 ? 0.5 * theta_[1] : std::sqrt(theta_[i - 1] * theta_[i]);
+    cdf_[i] = cdf_[i - 1] + phase.eval_angle(mid) * (theta_[i] - theta_[i - 1]);
+  }
+}
+
+std::size_t AngleSampler::bin(double theta) const {
+  const auto it = std::upper_bound(theta_.begin(), theta_.end(), theta);
+  return std::clamp<std::size_t>(static_cast<std::size_t>(it - theta_.begin()), 1,
+                                 theta_.size() - 1);
+}
+
+double AngleSampler::cumulative(double theta) const {
+  const std::size_t i = bin(theta);
+  const double f = std::clamp((theta - theta_[i - 1]) / (theta_[i] - theta_[i - 1]), 0.0, 1.0);
+  return cdf_[i - 1] + f * (cdf_[i] - cdf_[i - 1]);
+}
+
+double AngleSampler::sample(double lo, double hi, double u) const {
+  const double c_lo = cumulative(lo), c = c_lo + u * (cumulative(hi) - c_lo);
+  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), c);
+  const std::size_t i =
+      std::clamp<std::size_t>(static_cast<std::size_t>(it - cdf_.begin()), 1, cdf_.size() - 1);
+  const double mass = cdf_[i] - cdf_[i - 1];
+  const double f = mass > 0.0 ? (c - cdf_[i - 1]) / mass : 0.0;
+  return std::clamp(theta_[i - 1] + f * (theta_[i] - theta_[i - 1]), lo, hi);
+}
+
+double AngleSampler::density(double theta, double lo, double hi) const {
+  const double norm = cumulative(hi) - cumulative(lo);
+  const std::size_t i = bin(theta);
+  return norm > 0.0 ? (cdf_[i] - cdf_[i - 1]) / (theta_[i] - theta_[i - 1]) / norm : 0.0;
+}
+
+std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  return mix(mix(mix(mix(seed) ^ a) ^ b) ^ c);
+}
+
+Tracer::Tracer(const scene::SceneDesc& s)
+    : Tracer(s, scene::world_from_vehicle(s.vehicle), s.vehicle.position) {}
+
+Tracer::Tracer(const scene::SceneDesc& s, const Eigen::Matrix3d& world_from_vehicle,
+               const Vec3& vehicle_position)
+    : scene_(&s),
+      bounds_(solver::boundaries_of(s.domain)),
+      lo_(s.domain.min),
+      hi_(s.domain.max),
+      size_(s.domain.size()),
+      objects_(s) {
+  const auto& wl = s.wavelengths;
+  const optics::WaterIop base = optics::make_water_iop(s.water, wl);
+  std::vector<optics::WaterIop> layers;
+  for (const auto& l : s.layers) layers.push_back(optics::make_water_iop(l.water, wl));
+  optics::WaterIop with_minerals = base;
+  if (s.plume) with_minerals = optics::add_minerals(base, 1.0, optics::PhaseDesc{});
+  double c_min = 1e300;
+  for (int k = 0; k < wl.size(); ++k) {
+    BandWater w;
+    w.base = part_of(base, k);
+    double maj = w.base.a + w.base.b;
+    for (std::size_t l = 0; l < layers.size(); ++l) {
+      w.layers.push_back({s.layers[l].z_min, s.layers[l].z_max, part_of(layers[l], k)});
+      maj = std::max(maj, layers[l].sigma_a[k] + layers[l].sigma_s[k]);
+    }
+    if (s.plume) {
+      w.plume = &*s.plume;
+      w.a_mineral = with_minerals.sigma_a[k] - base.sigma_a[k];
+      w.b_mineral = with_minerals.sigma_s[k] - base.sigma_s[k];
+      maj += s.plume->concentration_g_m3 * (w.a_mineral + w.b_mineral);
+    }
+    w.majorant = maj;
+    w.band = k;
+    w.angles.emplace_back(w.base.phase);
+    for (const auto& l : w.layers) w.angles.emplace_back(l.part.phase);
+    if (w.plume) w.angles.emplace_back(w.mineral);
+    c_min = std::min(c_min, w.base.a + w.base.b);
+    water_.push_back(std::move(w));
+  }
+  for (const auto& l : s.lights) {
+    if (const auto* lamp = std::get_if<scene::LampDesc>(&l.light)) {
+      const bool on_vehicle = lamp->mount == scene::Mount::vehicle;
+      const Vec3 pos = on_vehicle ? Vec3(vehicle_position + world_from_vehicle * lamp->position)
+                                  : lamp->position;
+      const Vec3 axis =
+          on_vehicle ? Vec3((world_from_vehicle * lamp->direction).normalized()) : lamp->direction;
+      lamps_.push_back({pos, axis, lamp});
+    } else if (const auto* sun = std::get_if<scene::SunDesc>(&l.light)) {
+      sun_ = sun;
+      sun_w_ = solver::sun_in_water(*sun, bounds_);
+    }
+  }
+  // Periodic copies of the lamps, as far out as e^-30 of attenuation.
+  lamp_images_.push_back(Vec3::Zero());
+  if (periodic()) {
+    const double reach = 30.0 / std::max(c_min, 1e-6);
+    const int mx = std::min(50, static_cast<int>(std::ceil(reach / size_.x())));
+    const int my = std::min(50, static_cast<int>(std::ceil(reach / size_.y())));
+    for (int i = -mx; i <= mx; ++i)
+      for (int j = -my; j <= my; ++j)
+        if (i || j) lamp_images_.emplace_back(i * size_.x(), j * size_.y(), 0.0);
+  }
+}
+
+bool Tracer::inside(const Vec3& p) const {
+  const double eps = 1e-9;
+  for (int a = 0; a < 2; ++a)
+    if (!periodic() && (p[a] < lo_[a] - eps || p[a] > hi_[a] + eps)) return false;
+  return p.z() >= lo_.z() - eps && p.z() <= hi_.z() + eps;
+}
+
+Vec3 Tracer::wrap(Vec3 p) const {
+  if (!periodic()) return p;
+  for (int a = 0; a < 2; ++a)
+    p[a] = lo_[a] + std::fmod(std::fmod(p[a] - lo_[a], size_[a]) + size_[a], size_[a]);
+  return p;
+}
+
+Vec3 Tracer::seabed_normal(const Vec3& q) const {
+  if (!scene_->seabed || !scene_->seabed->heightfield) return Vec3::UnitZ();
+  const auto& hf = *scene_->seabed->heightfield;
+  const double e = 1e-3 * hf.wavelength_m;
+  const double hx = (hf.height_at(q.x() + e, q.y()) - hf.height_at(q.x() - e, q.y())) / (2 * e);
+  const double hy = (hf.height_at(q.x(), q.y() + e) - hf.height_at(q.x(), q.y() - e)) / (2 * e);
+  return Vec3(-hx, -hy, 1.0).normalized();
+}
+
+double Tracer::transmittance(const BandWater& w, const Vec3& from, const Vec3& to, Rng& rng) const {
+  const Vec3 d = to - from;
+  const double len = d.norm();
+  if (len <= 0.0) return 1.0;
+  if (!w.plume) {
+    // Layers replace the base water over their z range: the base optical
+    // depth, corrected by each layer's share of the segment.
+    double tau = (w.base.a + w.base.b) * len;
+    const double z0 = std::min(from.z(), to.z()), z1 = std::max(from.z(), to.z());
+    for (const auto& l : w.layers) {
+      double share;
+      if (z1 - z0 > 1e-12 * len)
+        share = std::max(0.0, std::min(z1, l.z_max) - std::max(z0, l.z_min)) / (z1 - z0);
+      else
+        share = (z0 >= l.z_min && z0 < l.z_max) ? 1.0 : 0.0;
+      tau += (l.part.a + l.part.b - w.base.a - w.base.b) * share * len;
+    }
+    return std::exp(-tau);
+  }
+  // Ratio tracking (Novak et al. 2014): unbiased with the majorant.
+  double tr = 1.0, t = 0.0;
+  const Vec3 u = d / len;
+  for (;;) {
+    t -= std::log(1.0 - rng.uniform()) / w.majorant;
+    if (t >= len) return tr;
+    double a, b, bw;
+    w.coefficients(wrap(from + t * u), a, b, bw);
+    tr *= 1.0 - (a + b) / w.majorant;
+    if (tr < 1e-12) return 0.0;
+  }
+}
+
+double Tracer::lamp_in_scattering(const BandWater& w, const Vec3& p, const Vec3& dir, double t_max,
+                                  Rng& rng) const {
+  // Along the ray, the angle theta_e = atan((t - delta) / dist) seen from the
+  // lamp is the scattering angle less pi/2, and dt = r^2 / dist dtheta: so
+  // sampling the scattering angle by the phase function (a mixture of the
+  // phase functions met here) cancels both the lamp's 1/r^2 and the phase
+  // function's forward peak from the estimate.
+  double total = 0.0;
+  const double k = static_cast<double>(w.angles.size());
+  for (const auto& lamp : lamps_)
+    for (const Vec3& off : lamp_images_) {
+      const Vec3 pos = lamp.pos + off;
+      const double delta = (pos - p).dot(dir);  // the foot of the perpendicular from the lamp
+      const double dist = std::max(1e-9, (pos - p - delta * dir).norm());
+      const double lo = std::atan2(-delta, dist) + 0.5 * kPi,
+                   hi = std::atan2(t_max - delta, dist) + 0.5 * kPi;
+      if (!(hi > lo)) continue;
+      const auto pick = std::min(w.angles.size() - 1, static_cast<std::size_t>(rng.uniform() * k));
+      const double theta = w.angles[pick].sample(lo, hi, rng.uniform());
+      double pdf = 0.0;
+      for (const auto& a : w.angles) pdf += a.density(theta, lo, hi) / k;
+      const double t = delta - dist / std::tan(theta);  // tan(theta - pi/2) = -1 / tan(theta)
+      if (!(pdf > 0.0 && t > 0.0 && t < t_max)) continue;
+      const Vec3 x = p + t * dir;
+      const Vec3 to = x - pos;
+      const double r = to.norm();
+      const Vec3 d = to / r;
+      const double fall = lamp.desc->falloff(d.dot(lamp.axis));
+      if (fall <= 0.0) continue;
+      const double intensity = lamp.desc->intensity_w_sr[w.band] * fall;
+      if (intensity <= 0.0) continue;
+      if (off.isZero() && !objects_.empty() && objects_.intersect(pos, d, 1e-9, r - 1e-9)) continue;
+      // sigma_s times the phase function of the water and of the plume's minerals there.
+      const Vec3 xw = wrap(x);
+      double a, b, b_water;
+      w.coefficients(xw, a, b, b_water);
+      const double scatter = b_water * w.part_at(xw.z()).phase.eval_angle(theta) +
+                             (b - b_water) * w.mineral.eval_angle(theta);
+      if (scatter <= 0.0) continue;
+      // (T sigma_s p I / r^2 T) / (pdf_theta dist / r^2)
+      total += transmittance(w, p, x, rng) * scatter * intensity * transmittance(w, pos, x, rng) /
+               (pdf * dist);
+    }
+  return total;
+}
+
+Vec3 Tracer::sample_toward_lamps(const Vec3& y, Rng& rng) const {
+  const auto j =
+      std::min(lamps_.size() - 1, static_cast<std::size_t>(rng.uniform() * double(lamps_.size())));
+  const Vec3 to = lamps_[j].pos - y;
+  const Vec3 axis = to.squaredNorm() > 0.0 ? Vec3(to.normalized()) : Vec3::UnitZ();
+  return around(axis, std::cos(kPi * rng.uniform()), rng.uniform());
+}
+
+double Tracer::toward_lamps_density(const Vec3& y, const Vec3& dir) const {
+  double q = 0.0;
+  for (const auto& lamp : lamps_) {
+    const Vec3 to = lamp.pos - y;
+    const double n = to.norm();
+    const double sin_a = n > 0.0 ? std::max(1e-12, to.cross(dir).norm() / n) : 1.0;
+    q += 1.0 / (2.0 * kPi * kPi * sin_a);
+  }
+  return q / double(lamps_.size());
+}
+
+Tracer::End Tracer::end_of(int band, const Vec3& p, const Vec3& dir, double t_end,
+                           const std::optional<scene::Hit>& hit, int exit_axis) const {
+  End e;
+  e.q = wrap(p + t_end * dir);
+  if (hit) {
+    e.kind = End::surface;
+    e.normal = hit->normal;
+    e.albedo = objects_.albedo(hit->object)[band];
+  } else if (exit_axis == 2 && dir.z() < 0) {
+    if (!bounds_.seabed) return e;
+    // The seabed: flat for transport, its ripples shade it (as in the
+    // renderer); next events leave from the ripple's crest height.
+    e.kind = End::seabed;
+    e.normal = seabed_normal(e.q);
+    if (scene_->seabed && scene_->seabed->heightfield)
+      e.q.z() += std::max(0.0, scene_->seabed->heightfield->height_at(e.q.x(), e.q.y()));
+    e.albedo = scene_->seabed ? scene_->seabed->albedo[band] : 0.0;
+  } else if (exit_axis == 2) {
+    e.kind = End::top;
+  }
+  if (e.kind == End::surface || e.kind == End::seabed) e.q = wrap(e.q + 1e-7 * e.normal);
+  return e;
+}
+
+double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const {
+  const BandWater& w = water_[static_cast<std::size_t>(band)];
+  double beta = 1.0, total = 0.0;
+  for (int depth = 0; depth < max_depth; ++depth) {
+    // Distance to the boundary faces (sides only when open).
+    double t_exit = std::numeric_limits<double>::infinity();
+    int exit_axis = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (a < 2 && periodic()) continue;
+      if (dir[a] > 0) {
+        const double t = (hi_[a] - p[a]) / dir[a];
+        if (t < t_exit) t_exit = t, exit_axis = a;
+      } else if (dir[a] < 0) {
+        const double t = (lo_[a] - p[a]) / dir[a];
+        if (t < t_exit) t_exit = t, exit_axis = a;
+      }
+    }
+    t_exit = std::max(t_exit, 0.0);
+    std::optional<scene::Hit> hit;
+    if (!objects_.empty()) hit = objects_.intersect(p, dir, 1e-9, t_exit);
+    const double t_surface = hit ? hit->t : t_exit;
+    if (!lamps_.empty()) total += beta * lamp_in_scattering(w, p, dir, t_surface, rng);
+    // What the segment ends on shows its direct light (a lit surface, the
+    // sky) with the segment's transmittance: its expected value, rather than
+    // only when the free path happens to reach it.
+    const End end = end_of(band, p, dir, t_surface, hit, exit_axis);
+    double shown = 0.0;
+    if (end.kind == End::surface || end.kind == End::seabed) {
+      if (end.albedo > 0.0)
+        each_beam(band, end.q, rng, [&](const Vec3& d, double e) {
+          shown += end.albedo / kPi * e * std::max(0.0, -d.dot(end.normal));
+        });
+    } else if (end.kind == End::top) {
+      shown = solver::sky_radiance_in_water(*scene_, bounds_, band, -dir);
+    }
+    if (shown > 0.0 && std::isfinite(t_surface))
+      total += beta * shown * transmittance(w, p, p + t_surface * dir, rng);
+    // Delta tracking to the next real collision.
+    double t = 0.0;
+    bool collided = false;
+    double a = 0, b = 0, b_water = 0;
+    Vec3 y;
+    for (;;) {
+      t -= std::log(1.0 - rng.uniform()) / w.majorant;
+      if (t >= t_surface) break;
+      y = wrap(p + t * dir);
+      w.coefficients(y, a, b, b_water);
+      if (rng.uniform() * w.majorant < a + b) {
+        collided = true;
+        break;
+      }
+    }
+    if (collided) {
+      beta *= b / (a + b);
+      const bool mineral = rng.uniform() * b >= b_water;
+      const optics::PhaseFunction& phase = mineral ? w.mineral : w.part_at(y.z()).phase;
+      // The lamps' light scattered here is counted along the segment above.
+      sun_beam(band, y, rng,
+               [&](const Vec3& d, double e) { total += beta * e * phase.eval(-d.dot(dir)); });
+      Vec3 next;
+      if (lamps_.empty() || rng.uniform() < 0.5)
+        next = around(dir, phase.sample_mu(rng.uniform()), rng.uniform());
+      else
+        next = sample_toward_lamps(y, rng);
+      if (!lamps_.empty()) {
+        const double p_next = phase.eval_angle(std::atan2(next.cross(dir).norm(), next.dot(dir)));
+        beta *= p_next / (0.5 * p_next + 0.5 * toward_lamps_density(y, next));
+      }
+      dir = next;
+      p = y;
+    } else if (end.kind == End::top) {
+      // A water surface reflects the path back down (the sky is counted above).
+      if (!bounds_.water_surface) return total;
+      if (rng.uniform() >= solver::fresnel_reflectance(dir.z(), bounds_.water_index, 1.0))
+        return total;
+      dir.z() = -dir.z();
+      p = end.q;
+      p.z() = std::min(p.z(), hi_.z() - 1e-9);
+      continue;
+    } else if (end.kind == End::none) {
+      return total;  // out through an open side or an open bottom
+    } else {
+      // A Lambertian surface (its direct light is counted above): a bounce,
+      // cosine-weighted or toward the lamps.
+      beta *= end.albedo;
+      if (lamps_.empty() || rng.uniform() < 0.5)
+        dir = around(end.normal, std::sqrt(rng.uniform()), rng.uniform());
+      else
+        dir = sample_toward_lamps(end.q, rng);
+      const double cosine = dir.dot(end.normal);
+      if (cosine <= 0.0 || (end.kind == End::seabed && dir.z() <= 0.0))
+        return total;  // into the surface
+      if (!lamps_.empty())
+        beta *= cosine / kPi / (0.5 * cosine / kPi + 0.5 * toward_lamps_density(end.q, dir));
+      p = end.q;
+      if (end.kind == End::seabed) p.z() = std::max(p.z(), lo_.z() + 1e-7);
+    }
+    // Russian roulette once the path is long.
+    if (depth > 4) {
+      const double q = std::min(1.0, beta / 0.3);
+      if (q <= 0.0 || rng.uniform() >= q) return total;
+      beta /= q;
+    }
+    if (beta <= 0.0) return total;
+  }
+  return total;
+}
+
+}  // namespace murk::reference

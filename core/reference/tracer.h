@@ -1,0 +1,211 @@
+#pragma once
+// The engine the reference estimates share: one backward path at a time
+// through the scene, per band. Free paths by delta tracking against a per-band
+// majorant; next-event estimation to every lamp (and its periodic images) and
+// the sun at each collision and surface hit; Lambertian seabed (shaded by its
+// ripples, as the renderer shades it) and objects; a Fresnel water surface;
+// open and periodic sides; Russian roulette.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "murk/core/optics/phase_function.h"
+#include "murk/core/scene/geometry.h"
+#include "murk/core/scene/random.h"
+#include "murk/core/scene/scene_desc.h"
+#include "murk/core/solver/direct_light.h"
+
+namespace murk::reference {
+
+using Rng = scene::SplitMix64;
+using Vec3 = Eigen::Vector3d;
+
+// An independent stream for (seed, a, b, c): each value passes through
+// SplitMix64's finaliser, so neighbouring indices give unrelated streams.
+std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0,
+                          std::uint64_t c = 0);
+
+// Runs f(i) for i in [0, n) on `threads` threads (0: all cores), each i on
+// one thread; results must depend on i alone, not on which thread ran it.
+template <class F>
+void parallel_for(int n, int threads, F&& f) {
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i; (i = next.fetch_add(1)) < n;) f(i);
+  };
+  const int count =
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(count, n); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+}
+
+// A phase function as a density in the scattering angle itself, p(theta)
+// dtheta (not per steradian), piecewise constant on a grid that is
+// log-spaced through the forward peak: for sampling the angle at which a
+// lamp's light scatters into a ray in proportion to the phase function.
+class AngleSampler {
+ public:
+  explicit AngleSampler(const optics::PhaseFunction& phase);
+  // Mass of [0, theta] (unnormalised).
+  double cumulative(double theta) const;
+  // An angle in [lo, hi] with density proportional to the table; its density there.
+  double sample(double lo, double hi, double u) const;
+  double density(double theta, double lo, double hi) const;
+
+ private:
+  std::size_t bin(double theta) const;
+  std::vector<double> theta_, cdf_;
+};
+
+// The water of one band everywhere: z-layers over a base, plus plume minerals.
+struct BandWater {
+  struct Part {
+    double a = 0, b = 0;
+    optics::PhaseFunction phase;
+  };
+  struct Layer {
+    double z_min = 0, z_max = 0;
+    Part part;
+  };
+  Part base;
+  std::vector<Layer> layers;
+  const scene::PlumeDesc* plume = nullptr;
+  double a_mineral = 0, b_mineral = 0;  // per g/m^3
+  optics::PhaseFunction mineral = optics::PhaseFunction::petzold();
+  double majorant = 0;
+  int band = 0;
+  // The angular densities of the phase functions met here: base, layers, minerals.
+  std::vector<AngleSampler> angles;
+
+  const Part& part_at(double z) const {
+    for (const auto& l : layers)
+      if (z >= l.z_min && z < l.z_max) return l.part;
+    return base;
+  }
+  // a, b in total and b of the water without the plume, at p.
+  void coefficients(const Vec3& p, double& a, double& b, double& b_water) const {
+    const Part& w = part_at(p.z());
+    const double c = plume ? plume->concentration_at(p) : 0.0;
+    a = w.a + c * a_mineral;
+    b_water = w.b;
+    b = w.b + c * b_mineral;
+  }
+};
+
+class Tracer {
+ public:
+  // Vehicle lamps sit where world_from_vehicle and vehicle_position put them
+  // (a camera frame moves them with its pose). Keeps a pointer to the scene.
+  Tracer(const scene::SceneDesc& scene, const Eigen::Matrix3d& world_from_vehicle,
+         const Vec3& vehicle_position);
+  explicit Tracer(const scene::SceneDesc& scene);  // the scene's own vehicle pose
+
+  int bands() const { return static_cast<int>(water_.size()); }
+  bool inside(const Vec3& p) const;
+  // One sample of the diffuse radiance arriving at p from direction `from`
+  // (unit, pointing away from p); direct beams are deltas and not included.
+  double trace(int band, Vec3 p, Vec3 from, Rng& rng, int max_depth) const;
+  // Direct light reaching y from every lamp (and periodic copy) and the sun:
+  // calls f(direction of travel, irradiance on a plane facing it). Exact for
+  // layered water, unbiased (ratio tracking) through a plume.
+  template <class F>
+  void each_beam(int band, const Vec3& y, Rng& rng, F&& f) const;
+
+ private:
+  struct Lamp {
+    Vec3 pos, axis;
+    const scene::LampDesc* desc;
+  };
+  template <class F>
+  void each_lamp_beam(int band, const Vec3& y, Rng& rng, F&& f) const;
+  template <class F>
+  void sun_beam(int band, const Vec3& y, Rng& rng, F&& f) const;
+  // Single scattering of every lamp into the ray p + t dir, t in [0, t_max],
+  // toward p: one equiangular sample per lamp (Kulla & Fajardo 2012), whose
+  // density follows the lamp's 1/r^2, so the estimate has finite variance
+  // even where the path passes next to a lamp (next-event estimation at
+  // collisions does not: its variance diverges there).
+  double lamp_in_scattering(const BandWater& w, const Vec3& p, const Vec3& dir, double t_max,
+                            Rng& rng) const;
+  // Lamp-guided directions from y: toward a lamp (uniform among them), at an
+  // angle alpha from it drawn uniformly in [0, pi]. Their density per
+  // steradian, 1 / (2 pi^2 sin alpha), follows the 1/distance glow of light
+  // scattered next to a point lamp, which phase or cosine sampling alone meets
+  // with unbounded variance; mixed half and half with those (one-sample MIS).
+  Vec3 sample_toward_lamps(const Vec3& y, Rng& rng) const;
+  double toward_lamps_density(const Vec3& y, const Vec3& dir) const;
+  // Where a path segment ends: a Lambertian surface (object or seabed, with
+  // its shading normal and the point next events leave from), the top, or
+  // nowhere (out through an open side or bottom).
+  struct End {
+    enum Kind { none, surface, seabed, top } kind = none;
+    Vec3 q = Vec3::Zero(), normal = Vec3::UnitZ();
+    double albedo = 0.0;
+  };
+  End end_of(int band, const Vec3& p, const Vec3& dir, double t_end,
+             const std::optional<scene::Hit>& hit, int exit_axis) const;
+  bool periodic() const { return bounds_.periodic_x; }
+  Vec3 wrap(Vec3 p) const;
+  double transmittance(const BandWater& w, const Vec3& from, const Vec3& to, Rng& rng) const;
+  // The seabed's shading normal at (x, y): flat, or the ripples' (as the renderer shades them).
+  Vec3 seabed_normal(const Vec3& q) const;
+
+  const scene::SceneDesc* scene_;
+  solver::Boundaries bounds_;
+  Vec3 lo_, hi_, size_;
+  scene::ObjectSet objects_;
+  std::vector<BandWater> water_;
+  std::vector<Lamp> lamps_;
+  std::vector<Vec3> lamp_images_;  // lateral offsets of periodic copies (just 0 when open)
+  const scene::SunDesc* sun_ = nullptr;
+  solver::SunInWater sun_w_;
+};
+
+template <class F>
+void Tracer::each_beam(int band, const Vec3& y, Rng& rng, F&& f) const {
+  each_lamp_beam(band, y, rng, f);
+  sun_beam(band, y, rng, f);
+}
+
+template <class F>
+void Tracer::each_lamp_beam(int band, const Vec3& y, Rng& rng, F&& f) const {
+  const BandWater& w = water_[static_cast<std::size_t>(band)];
+  for (const auto& lamp : lamps_)
+    for (const Vec3& off : lamp_images_) {
+      const Vec3 pos = lamp.pos + off;
+      const Vec3 to = y - pos;
+      const double r2 = to.squaredNorm();
+      if (r2 < 1e-20) continue;
+      const double r = std::sqrt(r2);
+      const Vec3 d = to / r;
+      const double fall = lamp.desc->falloff(d.dot(lamp.axis));
+      if (fall <= 0.0) continue;
+      const double i = lamp.desc->intensity_w_sr[band] * fall / r2;
+      if (i <= 0.0) continue;
+      if (off.isZero() && !objects_.empty() && objects_.intersect(pos, d, 1e-9, r - 1e-9)) continue;
+      f(d, i * transmittance(w, pos, y, rng));
+    }
+}
+
+template <class F>
+void Tracer::sun_beam(int band, const Vec3& y, Rng& rng, F&& f) const {
+  if (!sun_) return;
+  const Vec3 up = -sun_w_.direction;
+  const double t_top = (hi_.z() - y.z()) / up.z();
+  const Vec3 top = y + t_top * up;
+  if (!periodic() && !inside(top)) return;  // the beam enters only through the top
+  if (!objects_.empty() && objects_.intersect(y, up, 1e-9, t_top)) return;
+  const double e =
+      sun_->irradiance_w_m2[band] * sun_w_.cos_air * sun_w_.transmitted / -sun_w_.direction.z();
+  f(sun_w_.direction, e * transmittance(water_[static_cast<std::size_t>(band)], y, top, rng));
+}
+
+}  // namespace murk::reference
