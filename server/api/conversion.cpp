@@ -1,6 +1,8 @@
 #include "murk/server/api/conversion.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -215,22 +217,39 @@ YAML::Node parse(const std::string& text, const std::string& source) {
   }
 }
 
-YAML::Node sorted(const YAML::Node& node) {
+// Writes a node with every map's keys sorted (yaml-cpp keeps insertion order).
+void emit_sorted(YAML::Emitter& out, const YAML::Node& node) {
   if (node.IsMap()) {
-    std::vector<std::pair<std::string, YAML::Node>> items;
-    for (const auto& kv : node) items.emplace_back(kv.first.as<std::string>(), kv.second);
-    std::sort(items.begin(), items.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    YAML::Node out(YAML::NodeType::Map);
-    for (const auto& [k, v] : items) out[k] = sorted(v);
-    return out;
+    // Keys only: yaml-cpp's iterators hand out one node object that later
+    // steps overwrite, so values are looked up again by key.
+    std::vector<std::string> keys;
+    for (const auto& kv : node) keys.push_back(kv.first.as<std::string>());
+    std::sort(keys.begin(), keys.end());
+    out << YAML::BeginMap;
+    for (const auto& k : keys) {
+      out << YAML::Key << k << YAML::Value;
+      emit_sorted(out, node[k]);
+    }
+    out << YAML::EndMap;
+  } else if (node.IsSequence()) {
+    out << YAML::BeginSeq;
+    for (const auto& v : node) emit_sorted(out, v);
+    out << YAML::EndSeq;
+  } else if (node.IsScalar()) {
+    // Numbers in their shortest exact form: 0.05, 5e-2 and 0.050000000000000003 alike.
+    const std::string& v = node.Scalar();
+    double x = 0.0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+    char buf[32];
+    if (!v.empty() && ec == std::errc() && end == v.data() + v.size() && std::isfinite(x)) {
+      const auto r = std::to_chars(buf, buf + sizeof buf, x);
+      out << std::string(buf, r.ptr);
+    } else {
+      out << v;
+    }
+  } else {
+    out << YAML::Null;
   }
-  if (node.IsSequence()) {
-    YAML::Node out(YAML::NodeType::Sequence);
-    for (const auto& v : node) out.push_back(sorted(v));
-    return out;
-  }
-  if (node.IsScalar()) return YAML::Node(node.Scalar());
-  return YAML::Node();
 }
 
 void check_image(const scene::RenderDesc& desc, const Limits& limits) {
@@ -438,8 +457,7 @@ YAML::Node to_yaml(const v1::Render& r, const std::string& path) {
 
 std::string canonical_yaml(const YAML::Node& node) {
   YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << sorted(node);
+  emit_sorted(out, node);
   return std::string(out.c_str()) + "\n";
 }
 
@@ -457,7 +475,9 @@ VolumeSpec volume_spec(const v1::CreateVolumeRequest& request, const Limits& lim
   if (!node.IsMap()) invalid("scene_yaml", "must be a map");
   if (request.has_solver()) {
     const YAML::Node overrides = to_yaml(request.solver());
-    for (const auto& kv : overrides) node["solver"][kv.first.as<std::string>()] = kv.second;
+    std::vector<std::string> keys;
+    for (const auto& kv : overrides) keys.push_back(kv.first.as<std::string>());
+    for (const auto& k : keys) node["solver"][k] = YAML::Clone(overrides[k]);
   }
   VolumeSpec spec;
   spec.yaml = canonical_yaml(node);

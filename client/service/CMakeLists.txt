@@ -1,0 +1,7 @@
+# murk::service_client: the C++ client library for the murk service.
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+add_library(murk_service_client service_client.cpp)
+add_library(murk::service_client ALIAS murk_service_client)
+target_include_directories(murk_service_client PUBLIC ${MURK_INCLUDE_ROOT})
+target_link_libraries(murk_service_client PUBLIC murk::proto gRPC::grpc++ PRIVATE murk::warnings)

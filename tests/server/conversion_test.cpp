@@ -1,0 +1,130 @@
+// Request conversion: the typed scene and the YAML text read alike, equal
+// content gets one id whatever its layout, and bad input names its field.
+
+#include "murk/server/api/conversion.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "murk/core/scene/scene_loader.h"
+#include "murk/core/scene/yaml_reader.h"
+
+namespace murk::server {
+namespace {
+
+std::string file(const std::string& rel) {
+  return scene::read_text_file(std::string(MURK_SOURCE_DIR) + "/" + rel, "test file");
+}
+
+VolumeSpec spec_of(const std::string& yaml) {
+  v1::CreateVolumeRequest r;
+  r.set_scene_yaml(yaml);
+  return volume_spec(r, Limits{});
+}
+
+TEST(Conversion, CanonicalYamlReadsAsTheOriginal) {
+  for (const auto& e : std::filesystem::directory_iterator(std::string(MURK_SOURCE_DIR) + "/scenes")) {
+    if (e.path().extension() != ".yaml") continue;
+    const std::string text = scene::read_text_file(e.path().string(), "scene");
+    const VolumeSpec spec = spec_of(text);
+    EXPECT_EQ(scene::summary(spec.scene), scene::summary(scene::load_scene_string(text, "x"))) << e.path();
+    EXPECT_EQ(spec.id.size(), 16u);
+  }
+}
+
+TEST(Conversion, LayoutAndCommentsDoNotChangeTheId) {
+  const std::string a = "domain: {size: [4, 4, 3]}\nwater: {preset: coastal}\n";
+  const std::string b = "# the same\nwater:\n  preset: coastal\ndomain:\n  size: [4.0, 4, 3]\n";
+  EXPECT_EQ(spec_of(a).yaml, spec_of("water: {preset: coastal}\ndomain: {size: [4, 4, 3]}\n").yaml);
+  EXPECT_EQ(spec_of(a).id, spec_of("water: {preset: coastal}  # c\ndomain: {size: [4, 4, 3]}\n").id);
+  EXPECT_NE(spec_of(a).id, spec_of("domain: {size: [4, 4, 2]}\nwater: {preset: coastal}\n").id);
+  (void)b;
+}
+
+TEST(Conversion, SolverOverridesChangeTheContent) {
+  v1::CreateVolumeRequest r;
+  r.set_scene_yaml(file("tests/data/small_coastal.yaml"));
+  const VolumeSpec plain = volume_spec(r, Limits{});
+  r.mutable_solver()->add_grid(10);
+  r.mutable_solver()->set_level_symmetric(4);
+  const VolumeSpec over = volume_spec(r, Limits{});
+  EXPECT_NE(plain.id, over.id);
+  EXPECT_EQ(over.settings.grid, (std::array<int, 3>{10, 10, 10}));
+  EXPECT_EQ(over.settings.sn_order, 4);
+}
+
+TEST(Conversion, TypedSceneEqualsItsYaml) {
+  v1::CreateVolumeRequest typed;
+  auto* s = typed.mutable_scene();
+  auto* size = s->mutable_domain()->mutable_size();
+  size->set_x(4);
+  size->set_y(4);
+  size->set_z(3);
+  auto* origin = s->mutable_domain()->mutable_origin();
+  origin->set_x(-2);
+  origin->set_y(-2);
+  s->mutable_water()->set_preset("coastal");
+  s->mutable_seabed()->mutable_albedo()->set_name("sand");
+  auto* cable = s->add_objects();
+  cable->set_type(v1::OBJECT_TYPE_CABLE);
+  auto* p0 = cable->add_points();
+  p0->set_x(-2);
+  p0->set_z(0.05);
+  auto* p1 = cable->add_points();
+  p1->set_x(2);
+  p1->set_y(0.3);
+  p1->set_z(0.05);
+  cable->set_radius(0.05);
+  cable->mutable_albedo()->set_constant(0.05);
+  auto* lamp = s->add_lights();
+  lamp->set_type(v1::LIGHT_TYPE_POINT);
+  lamp->mutable_position()->set_z(2.5);
+  lamp->set_power_w(50);
+  s->mutable_solver()->set_quality(v1::QUALITY_FAST);
+  for (int g : {8, 8, 6}) s->mutable_solver()->add_grid(g);
+  const VolumeSpec from_typed = volume_spec(typed, Limits{});
+  const VolumeSpec from_yaml = spec_of(file("tests/data/small_coastal.yaml"));
+  EXPECT_EQ(from_typed.yaml, from_yaml.yaml);
+  EXPECT_EQ(from_typed.id, from_yaml.id) << "the same scene, typed or as text, is the same volume";
+}
+
+TEST(Conversion, ErrorsNameTheField) {
+  auto message = [](const auto& f) {
+    try {
+      f();
+    } catch (const RequestError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  v1::CreateVolumeRequest r;
+  auto* s = r.mutable_scene();
+  s->add_objects();  // no type
+  EXPECT_EQ(message([&] { volume_spec(r, Limits{}); }), "scene.objects[0].type: is required (cable, box or rock)");
+  s->clear_objects();
+  auto* t = s->mutable_water()->mutable_absorption()->mutable_table();
+  t->add_nm(400);
+  EXPECT_NE(message([&] { volume_spec(r, Limits{}); }).find("scene.water.absorption.table: nm and values"),
+            std::string::npos);
+  EXPECT_NE(message([&] { spec_of("water: {preset: coastal}\n"); }).find("domain"), std::string::npos);
+  EXPECT_NE(message([&] { spec_of("domain: {size: [4, 4, 3]}\nwater: {preset: coastal}\nlihgts: []\n"); })
+                .find("scene_yaml:3: lihgts: unknown key"),
+            std::string::npos);
+  EXPECT_NE(message([&] { volume_id("volumes/XYZ"); }).find("name: must be volumes/{16 hex digits}"),
+            std::string::npos);
+  Limits small;
+  small.max_voxels = 100;
+  v1::CreateVolumeRequest big;
+  big.set_scene_yaml(file("tests/data/small_coastal.yaml"));
+  try {
+    volume_spec(big, small);
+    FAIL() << "8x8x6 voxels is over a limit of 100";
+  } catch (const RequestError& e) {
+    EXPECT_EQ(e.kind(), RequestError::Kind::resource_exhausted);
+    EXPECT_NE(std::string(e.what()).find("solver.grid"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace murk::server

@@ -1,0 +1,427 @@
+// The service end to end on loopback: create, watch, render (frames equal
+// `murk render`'s files byte for byte), restart, bad requests and their codes,
+// deadlines and cancellation, TLS and the bearer token, kill -9 mid-solve.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <random>
+#include <thread>
+
+#include "murk/client/service/service_client.h"
+#include "murk/core/image/image_io.h"
+#include "murk/server/api/server.h"
+
+extern char** environ;
+
+namespace murk {
+namespace {
+
+namespace fs = std::filesystem;
+using client::ClientOptions;
+using client::RpcError;
+using client::ServiceClient;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string data(const std::string& name) { return slurp(std::string(MURK_SOURCE_DIR) + "/tests/data/" + name); }
+
+// A fresh data directory per test.
+std::string temp_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("murk_server_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+server::ServerOptions options(const std::string& dir) {
+  server::ServerOptions o;
+  o.address = "127.0.0.1:0";
+  o.store.data_dir = dir;
+  o.log = false;
+  return o;
+}
+
+ClientOptions client_for(int port) {
+  ClientOptions c;
+  c.address = "127.0.0.1:" + std::to_string(port);
+  c.deadline_s = 20;
+  c.solve_timeout_s = 120;
+  c.stream_deadline_s = 120;
+  c.retries = 1;
+  return c;
+}
+
+// A scene that takes a few seconds to solve: room to watch, cancel and kill.
+std::string slow_scene() {
+  return "domain: {size: [4, 4, 3], origin: [-2, -2, 0]}\n"
+         "water: {preset: turbid_harbor}\n"
+         "lights: [{type: point, position: [0, 0, 2.5], power_w: 50}]\n"
+         "solver: {quality: high, grid: [40, 40, 30], directions: S12, tolerance: 1.0e-7}\n";
+}
+
+grpc::StatusCode code_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const RpcError& e) {
+    return e.code();
+  }
+  return grpc::OK;
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const RpcError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+v1::RenderTrajectoryRequest render_request(const std::string& volume) {
+  v1::RenderTrajectoryRequest r;
+  r.set_volume(volume);
+  r.set_render_yaml(data("small_pass.render.yaml"));
+  return r;
+}
+
+TEST(Server, CreateWatchRenderEqualsMurkRender) {
+  const std::string dir = temp_dir("render");
+  server::Server server(options(dir + "/store"));
+  ServiceClient c(client_for(server.port()));
+  EXPECT_TRUE(c.healthy());
+
+  const auto created = c.create_volume(data("small_coastal.yaml"));
+  EXPECT_FALSE(created.reused());
+  const std::string name = created.volume().name();
+  ASSERT_EQ(name.rfind("volumes/", 0), 0u) << name;
+  int updates = 0;
+  const v1::Volume solved = c.wait_solved(name, [&](const v1::Volume&) { ++updates; });
+  EXPECT_EQ(solved.state(), v1::VOLUME_STATE_SOLVED);
+  EXPECT_GE(updates, 1);
+  EXPECT_NE(solved.report().find("balance"), std::string::npos) << solved.report();
+  // The same content is the same volume.
+  const auto again = c.create_volume(data("small_coastal.yaml"));
+  EXPECT_TRUE(again.reused());
+  EXPECT_EQ(again.volume().name(), name);
+
+  std::vector<v1::RenderedFrame> frames;
+  c.render_trajectory(render_request(name), [&](v1::RenderedFrame& f) {
+    frames.push_back(f);
+    return true;
+  });
+  ASSERT_EQ(frames.size(), 3u);
+
+  // The same scene solved and rendered by the command line.
+  const std::string scene = dir + "/scene.yaml", vol = dir + "/v.murkvol", out = dir + "/frames";
+  std::ofstream(scene) << data("small_coastal.yaml");
+  const std::string cmd = std::string(MURK_CLI) + " solve " + scene + " -o " + vol + " --quiet > /dev/null && " +
+                          MURK_CLI + " render " + vol + " --trajectory " + MURK_SOURCE_DIR +
+                          "/tests/data/small_pass.render.yaml -o " + out + " --quiet > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (int i = 0; i < 3; ++i) {
+    const auto& f = frames[std::size_t(i)];
+    EXPECT_EQ(f.index(), i) << "frames arrive in order";
+    EXPECT_EQ(f.frames(), 3);
+    EXPECT_EQ(f.image().encoding(), v1::IMAGE_ENCODING_PNG8);
+    char file[64];
+    std::snprintf(file, sizeof file, "/frame_%05d.png", i);
+    EXPECT_EQ(f.image().data(), slurp(out + file)) << "frame " << i << " differs from murk render's";
+    const image::Bytes bytes(f.image().data().begin(), f.image().data().end());
+    const image::FloatImage img = image::decode_float_image(bytes, "png");
+    EXPECT_EQ(img.width, 48);
+    EXPECT_EQ(img.height, 36);
+    EXPECT_EQ(f.truth().intrinsics().width(), 48);
+    EXPECT_EQ(f.truth().intrinsics().distortion_size(), 5);
+  }
+  // One frame, as float band radiances.
+  v1::RenderFrameRequest one;
+  one.set_volume(name);
+  one.set_render_yaml(data("small_pass.render.yaml"));
+  one.set_index(1);
+  one.set_encoding(v1::IMAGE_ENCODING_EXR);
+  one.set_include_mask(true);
+  const v1::RenderedFrame f1 = c.render_frame(one);
+  const image::FloatImage exr =
+      image::decode_float_image(image::Bytes(f1.image().data().begin(), f1.image().data().end()), "exr");
+  EXPECT_EQ(exr.channel_names.size(), 11u);
+  EXPECT_FALSE(f1.truth().mask_png().empty());
+  const auto stats = c.stats();
+  EXPECT_EQ(stats.frames_rendered(), 4);
+  EXPECT_EQ(stats.solves_completed(), 1);
+  fs::remove_all(dir);
+}
+
+TEST(Server, RestartKeepsSolvedVolumes) {
+  const std::string dir = temp_dir("restart");
+  std::string name;
+  {
+    server::Server server(options(dir));
+    ServiceClient c(client_for(server.port()));
+    name = c.create_volume(data("small_coastal.yaml")).volume().name();
+    c.wait_solved(name);
+  }
+  server::Server server(options(dir));
+  ServiceClient c(client_for(server.port()));
+  const v1::Volume v = c.get_volume(name);
+  EXPECT_EQ(v.state(), v1::VOLUME_STATE_SOLVED);
+  EXPECT_EQ(c.list_volumes().size(), 1u);
+  v1::RenderFrameRequest r;
+  r.set_volume(name);
+  r.set_render_yaml(data("small_pass.render.yaml"));
+  EXPECT_FALSE(c.render_frame(r).image().data().empty());
+  EXPECT_EQ(c.stats().cache_misses(), 1) << "the volume was read back from its file";
+  c.delete_volume(name);
+  EXPECT_EQ(code_of([&] { c.get_volume(name); }), grpc::NOT_FOUND);
+  EXPECT_FALSE(fs::exists(dir + "/volumes/" + name.substr(8) + ".murkvol"));
+  fs::remove_all(dir);
+}
+
+TEST(Server, BadRequestsGetTheirCodes) {
+  const std::string dir = temp_dir("bad");
+  auto o = options(dir);
+  o.limits.max_voxels = 100000;
+  o.limits.max_image_pixels = 640 * 480;
+  o.limits.max_frames = 2;
+  server::Server server(o);
+  ServiceClient c(client_for(server.port()));
+
+  EXPECT_EQ(code_of([&] { c.get_volume("volumes/../../etc/passwd"); }), grpc::INVALID_ARGUMENT);
+  EXPECT_NE(message_of([&] { c.get_volume("bogus"); }).find("name: must be volumes/"), std::string::npos);
+  EXPECT_EQ(code_of([&] { c.get_volume("volumes/0123456789abcdef"); }), grpc::NOT_FOUND);
+  EXPECT_EQ(code_of([&] { c.create_volume(v1::CreateVolumeRequest()); }), grpc::INVALID_ARGUMENT);
+
+  std::string bad = data("small_coastal.yaml");
+  bad.replace(bad.find("water: {preset: coastal}"), 24, "water: {absorption: 0.1, scattering: 0.2, phase: {type: henyey_greenstein, g: 1.2}}");
+  const std::string msg = message_of([&] { c.create_volume(bad); });
+  EXPECT_NE(msg.find("INVALID_ARGUMENT"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("water.phase.g: must be in (-1, 1), got 1.2"), std::string::npos) << msg;
+
+  // The typed scene: the same rules, the same key paths.
+  v1::CreateVolumeRequest typed;
+  auto* s = typed.mutable_scene();
+  s->mutable_domain()->mutable_size()->set_x(4);
+  s->mutable_domain()->mutable_size()->set_y(4);
+  s->mutable_domain()->mutable_size()->set_z(3);
+  s->mutable_water()->set_preset("coastal");
+  auto* l = s->add_lights();
+  l->set_type(v1::LIGHT_TYPE_SPOT);
+  l->mutable_position()->set_z(2);
+  l->mutable_direction()->set_z(-1);
+  l->set_outer_deg(120);
+  l->set_power_w(10);
+  const std::string typed_msg = message_of([&] { c.create_volume(typed); });
+  EXPECT_NE(typed_msg.find("lights[0].outer_deg"), std::string::npos) << typed_msg;
+  s->mutable_lights(0)->set_type(v1::LightType(77));
+  EXPECT_EQ(code_of([&] { c.create_volume(typed); }), grpc::INVALID_ARGUMENT);
+
+  v1::CreateVolumeRequest big;
+  big.set_scene_yaml(data("small_coastal.yaml"));
+  big.mutable_solver()->add_grid(64);
+  EXPECT_EQ(code_of([&] { c.create_volume(big); }), grpc::RESOURCE_EXHAUSTED);
+
+  // Render limits and a volume that is not solved yet.
+  const std::string name = c.create_volume(data("small_coastal.yaml")).volume().name();
+  const std::string slow = c.create_volume(slow_scene()).volume().name();
+  c.wait_solved(name);
+  auto big_frames = render_request(name);
+  EXPECT_EQ(code_of([&] { c.render_trajectory(big_frames, [](v1::RenderedFrame&) { return true; }); }),
+            grpc::RESOURCE_EXHAUSTED)
+      << "3 frames, limit 2";
+  big_frames.set_max_frames(2);
+  EXPECT_EQ(c.render_trajectory(big_frames, [](v1::RenderedFrame&) { return true; }), 2);
+  auto huge = render_request(name);
+  huge.set_render_yaml("camera: {width: 4000, height: 3000}\ntrajectory: {generator: {type: straight_pass, from: [-1, 0], to: [1, 0]}}\n");
+  EXPECT_EQ(code_of([&] { c.render_trajectory(huge, [](v1::RenderedFrame&) { return true; }); }),
+            grpc::RESOURCE_EXHAUSTED);
+  auto bad_render = render_request(name);
+  bad_render.set_render_yaml("camera: {widht: 10}\n");
+  EXPECT_NE(message_of([&] { c.render_trajectory(bad_render, [](v1::RenderedFrame&) { return true; }); })
+                .find("camera.widht: unknown key"),
+            std::string::npos);
+  EXPECT_EQ(code_of([&] { c.render_trajectory(render_request(slow), [](v1::RenderedFrame&) { return true; }); }),
+            grpc::FAILED_PRECONDITION);
+  const v1::Volume cancelled = c.cancel_volume(slow);
+  EXPECT_EQ(code_of([&] { c.wait_solved(slow); }), grpc::FAILED_PRECONDITION);
+  EXPECT_EQ(c.get_volume(slow).state(), v1::VOLUME_STATE_CANCELLED);
+
+  // A deadline that passes mid-stream.
+  ClientOptions hurried = client_for(server.port());
+  hurried.stream_deadline_s = 0.001;
+  ServiceClient h(hurried);
+  EXPECT_EQ(code_of([&] { h.render_trajectory(render_request(name), [](v1::RenderedFrame&) { return true; }); }),
+            grpc::DEADLINE_EXCEEDED);
+  // Garbage where a scene should be never takes the server down.
+  std::mt19937 rng(11);
+  const std::string alphabet = "abcdefghijklmnopqrstuvwxyz_0123456789.-+eE:{}[],'\"&*!|>%@` \n\t#";
+  for (int i = 0; i < 100; ++i) {
+    std::string junk(std::size_t(rng() % 300), ' ');
+    for (auto& ch : junk) ch = alphabet[rng() % alphabet.size()];
+    EXPECT_EQ(code_of([&] { c.create_volume(junk); }), grpc::INVALID_ARGUMENT) << "case " << i << ": " << junk;
+  }
+  // Not UTF-8: gRPC itself refuses to decode the message.
+  EXPECT_EQ(code_of([&] { c.create_volume(std::string("domain: \xff\xfe")); }), grpc::INTERNAL);
+  EXPECT_TRUE(c.healthy());
+  fs::remove_all(dir);
+}
+
+TEST(Server, CancelledStreamStopsRendering) {
+  const std::string dir = temp_dir("cancel");
+  server::Server server(options(dir));
+  ServiceClient c(client_for(server.port()));
+  const std::string name = c.create_volume(data("small_coastal.yaml")).volume().name();
+  c.wait_solved(name);
+  auto r = render_request(name);
+  r.set_render_yaml("camera: {width: 64, height: 48}\ntrajectory: {frame_rate: 50, generator: {type: straight_pass, "
+                    "from: [-1.5, 0], to: [1.5, 0], altitude: 1.5, speed: 0.1}}\n");  // 1500 frames
+  int got = 0;
+  EXPECT_EQ(c.render_trajectory(r, [&](v1::RenderedFrame&) { return ++got < 3; }), 3);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto s1 = c.stats();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto s2 = c.stats();
+  EXPECT_EQ(s1.frames_rendered(), s2.frames_rendered()) << "rendering went on after the client cancelled";
+  EXPECT_LE(s2.frames_rendered(), 3 + 3) << "at most the queued frames beyond those received";
+  EXPECT_EQ(s2.active_streams(), 0);
+  fs::remove_all(dir);
+}
+
+// Self-signed CA, server and client certificates, made with the openssl command.
+struct Certs {
+  std::string ca, server_cert, server_key, client_cert, client_key;
+};
+Certs make_certs(const std::string& dir) {
+  const std::string cmd =
+      "cd " + dir +
+      " && (openssl req -x509 -newkey rsa:2048 -nodes -keyout ca.key -out ca.pem -days 2 -subj /CN=murk-test-ca"
+      " && openssl req -newkey rsa:2048 -nodes -keyout server.key -out server.csr -subj /CN=localhost"
+      " && printf 'subjectAltName=DNS:localhost,IP:127.0.0.1' > san.ext"
+      " && openssl x509 -req -in server.csr -CA ca.pem -CAkey ca.key -CAcreateserial -out server.pem -days 2 "
+      "-extfile san.ext"
+      " && openssl req -newkey rsa:2048 -nodes -keyout client.key -out client.csr -subj /CN=murk-client"
+      " && openssl x509 -req -in client.csr -CA ca.pem -CAkey ca.key -CAcreateserial -out client.pem -days 2"
+      ") > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) return {};
+  return {slurp(dir + "/ca.pem"), slurp(dir + "/server.pem"), slurp(dir + "/server.key"), slurp(dir + "/client.pem"),
+          slurp(dir + "/client.key")};
+}
+
+TEST(Server, TlsWithClientCertificatesAndToken) {
+  const std::string dir = temp_dir("tls");
+  const Certs certs = make_certs(dir);
+  ASSERT_FALSE(certs.ca.empty()) << "openssl could not make test certificates";
+  auto o = options(dir + "/store");
+  o.tls_cert_pem = certs.server_cert;
+  o.tls_key_pem = certs.server_key;
+  o.tls_client_ca_pem = certs.ca;
+  o.token = "s3cret";
+  server::Server server(o);
+  ClientOptions co = client_for(server.port());
+  co.root_ca_pem = certs.ca;
+  co.client_cert_pem = certs.client_cert;
+  co.client_key_pem = certs.client_key;
+  co.tls_server_name = "localhost";
+  co.retries = 0;
+  co.token = "s3cret";
+  EXPECT_EQ(code_of([&] { ServiceClient(co).stats(); }), grpc::OK);
+  auto wrong = co;
+  wrong.token = "guess";
+  EXPECT_EQ(code_of([&] { ServiceClient(wrong).stats(); }), grpc::UNAUTHENTICATED);
+  auto none = co;
+  none.token.clear();
+  EXPECT_EQ(code_of([&] { ServiceClient(none).stats(); }), grpc::UNAUTHENTICATED);
+  auto no_cert = co;
+  no_cert.client_cert_pem.clear();
+  no_cert.client_key_pem.clear();
+  EXPECT_EQ(code_of([&] { ServiceClient(no_cert).stats(); }), grpc::UNAVAILABLE) << "the handshake must fail";
+  auto plain = client_for(server.port());
+  plain.retries = 0;
+  plain.token = "s3cret";
+  EXPECT_EQ(code_of([&] { ServiceClient(plain).stats(); }), grpc::UNAVAILABLE);
+  fs::remove_all(dir);
+}
+
+// A murk-server process, killed when the test ends however it ends.
+class ServerProcess {
+ public:
+  ServerProcess(const std::string& dir, int port) {
+    const std::string address = "127.0.0.1:" + std::to_string(port);
+    std::vector<std::string> args{MURK_SERVER, "--address", address, "--data-dir", dir, "--quiet"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, MURK_SERVER, nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
+  }
+  ~ServerProcess() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  ServerProcess(const ServerProcess&) = delete;
+  ServerProcess& operator=(const ServerProcess&) = delete;
+  bool running() const { return pid_ > 0; }
+  // Sends the signal and returns the exit status.
+  int stop(int sig) {
+    kill(pid_, sig);
+    int status = -1;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return status;
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+int free_port() {
+  // Any port in a quiet range, different per process.
+  return 20000 + (::getpid() % 20000);
+}
+
+TEST(Server, KillDuringSolveLosesNothingAndResumes) {
+  const std::string dir = temp_dir("kill");
+  const int port = free_port();
+  auto first = std::make_unique<ServerProcess>(dir, port);
+  ASSERT_TRUE(first->running());
+  ClientOptions co = client_for(port);
+  co.retries = 20;
+  ServiceClient c(co);
+  const std::string small = c.create_volume(data("small_coastal.yaml")).volume().name();
+  c.wait_solved(small);
+  const std::string slow = c.create_volume(slow_scene()).volume().name();
+  // Kill it while it solves.
+  for (int i = 0; i < 200 && c.get_volume(slow).state() != v1::VOLUME_STATE_SOLVING; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(c.get_volume(slow).state(), v1::VOLUME_STATE_SOLVING);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  first->stop(SIGKILL);
+
+  ServerProcess second(dir, port);
+  ASSERT_TRUE(second.running());
+  EXPECT_EQ(c.get_volume(small).state(), v1::VOLUME_STATE_SOLVED) << "what was solved survives";
+  const v1::Volume v = c.get_volume(slow);
+  EXPECT_TRUE(v.resumed()) << "the interrupted solve is resumed";
+  EXPECT_TRUE(v.state() == v1::VOLUME_STATE_QUEUED || v.state() == v1::VOLUME_STATE_SOLVING)
+      << v1::VolumeState_Name(v.state());
+  // SIGTERM: a graceful stop, exit status 0.
+  const int status = second.stop(SIGTERM);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  for (const auto& e : fs::directory_iterator(dir + "/volumes"))
+    EXPECT_NE(e.path().extension(), ".tmp") << "no torn file is left where it could be served";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace murk
