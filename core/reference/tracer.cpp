@@ -140,7 +140,12 @@ Tracer::Tracer(const scene::SceneDesc& s, const Eigen::Matrix3d& world_from_vehi
     const int my = std::min(50, static_cast<int>(std::ceil(reach / size_.y())));
     for (int i = -mx; i <= mx; ++i)
       for (int j = -my; j <= my; ++j)
-        if (i || j) lamp_images_.emplace_back(i * size_.x(), j * size_.y(), 0.0);
+        if (i || j) {
+          lamp_images_.emplace_back(i * size_.x(), j * size_.y(), 0.0);
+          const double r = lamp_images_.back().norm();
+          image_cdf_.push_back((image_cdf_.empty() ? 0.0 : image_cdf_.back()) +
+                               std::exp(-c_min * r) / (r * r));
+        }
   }
 }
 
@@ -209,39 +214,39 @@ double Tracer::lamp_in_scattering(const BandWater& w, const Vec3& p, const Vec3&
   double total = 0.0;
   const double k = static_cast<double>(w.angles.size());
   for (const auto& lamp : lamps_)
-    for (const Vec3& off : lamp_images_) {
+    each_image(rng, [&](const Vec3& off, double weight) {
       const Vec3 pos = lamp.pos + off;
       const double delta = (pos - p).dot(dir);  // the foot of the perpendicular from the lamp
       const double dist = std::max(1e-9, (pos - p - delta * dir).norm());
       const double lo = std::atan2(-delta, dist) + 0.5 * kPi,
                    hi = std::atan2(t_max - delta, dist) + 0.5 * kPi;
-      if (!(hi > lo)) continue;
+      if (!(hi > lo)) return;
       const auto pick = std::min(w.angles.size() - 1, static_cast<std::size_t>(rng.uniform() * k));
       const double theta = w.angles[pick].sample(lo, hi, rng.uniform());
       double pdf = 0.0;
       for (const auto& a : w.angles) pdf += a.density(theta, lo, hi) / k;
       const double t = delta - dist / std::tan(theta);  // tan(theta - pi/2) = -1 / tan(theta)
-      if (!(pdf > 0.0 && t > 0.0 && t < t_max)) continue;
+      if (!(pdf > 0.0 && t > 0.0 && t < t_max)) return;
       const Vec3 x = p + t * dir;
       const Vec3 to = x - pos;
       const double r = to.norm();
       const Vec3 d = to / r;
       const double fall = lamp.desc->falloff(d.dot(lamp.axis));
-      if (fall <= 0.0) continue;
-      const double intensity = lamp.desc->intensity_w_sr[w.band] * fall;
-      if (intensity <= 0.0) continue;
-      if (off.isZero() && !objects_.empty() && objects_.intersect(pos, d, 1e-9, r - 1e-9)) continue;
+      if (fall <= 0.0) return;
+      const double intensity = weight * lamp.desc->intensity_w_sr[w.band] * fall;
+      if (intensity <= 0.0) return;
+      if (off.isZero() && !objects_.empty() && objects_.intersect(pos, d, 1e-9, r - 1e-9)) return;
       // sigma_s times the phase function of the water and of the plume's minerals there.
       const Vec3 xw = wrap(x);
       double a, b, b_water;
       w.coefficients(xw, a, b, b_water);
       const double scatter = b_water * w.part_at(xw.z()).phase.eval_angle(theta) +
                              (b - b_water) * w.mineral.eval_angle(theta);
-      if (scatter <= 0.0) continue;
+      if (scatter <= 0.0) return;
       // (T sigma_s p I / r^2 T) / (pdf_theta dist / r^2)
       total += transmittance(w, p, x, rng) * scatter * intensity * transmittance(w, pos, x, rng) /
                (pdf * dist);
-    }
+    });
   return total;
 }
 

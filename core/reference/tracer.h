@@ -165,6 +165,12 @@ class Tracer {
   std::vector<BandWater> water_;
   std::vector<Lamp> lamps_;
   std::vector<Vec3> lamp_images_;  // lateral offsets of periodic copies (just 0 when open)
+  std::vector<double> image_cdf_;  // cumulative selection weights of the copies after the first
+  // Calls g(offset, weight) for the lamp itself and for one of its periodic
+  // copies drawn at random (weight 1 / its probability): unbiased, at the
+  // cost of two where the copies are hundreds.
+  template <class G>
+  void each_image(Rng& rng, G&& g) const;
   const scene::SunDesc* sun_ = nullptr;
   solver::SunInWater sun_w_;
 };
@@ -179,20 +185,34 @@ template <class F>
 void Tracer::each_lamp_beam(int band, const Vec3& y, Rng& rng, F&& f) const {
   const BandWater& w = water_[static_cast<std::size_t>(band)];
   for (const auto& lamp : lamps_)
-    for (const Vec3& off : lamp_images_) {
+    each_image(rng, [&](const Vec3& off, double weight) {
       const Vec3 pos = lamp.pos + off;
       const Vec3 to = y - pos;
       const double r2 = to.squaredNorm();
-      if (r2 < 1e-20) continue;
+      if (r2 < 1e-20) return;
       const double r = std::sqrt(r2);
       const Vec3 d = to / r;
       const double fall = lamp.desc->falloff(d.dot(lamp.axis));
-      if (fall <= 0.0) continue;
-      const double i = lamp.desc->intensity_w_sr[band] * fall / r2;
-      if (i <= 0.0) continue;
-      if (off.isZero() && !objects_.empty() && objects_.intersect(pos, d, 1e-9, r - 1e-9)) continue;
+      if (fall <= 0.0) return;
+      const double i = weight * lamp.desc->intensity_w_sr[band] * fall / r2;
+      if (i <= 0.0) return;
+      if (off.isZero() && !objects_.empty() && objects_.intersect(pos, d, 1e-9, r - 1e-9)) return;
       f(d, i * transmittance(w, pos, y, rng));
-    }
+    });
+}
+
+template <class G>
+void Tracer::each_image(Rng& rng, G&& g) const {
+  g(Vec3::Zero(), 1.0);
+  if (image_cdf_.empty()) return;
+  // One periodic copy, drawn in proportion to e^{-c r} / r^2 at its offset.
+  const double u = rng.uniform() * image_cdf_.back();
+  const auto i =
+      std::min(image_cdf_.size() - 1,
+               static_cast<std::size_t>(std::upper_bound(image_cdf_.begin(), image_cdf_.end(), u) -
+                                        image_cdf_.begin()));
+  const double p = (image_cdf_[i] - (i ? image_cdf_[i - 1] : 0.0)) / image_cdf_.back();
+  g(lamp_images_[i + 1], 1.0 / p);
 }
 
 template <class F>
