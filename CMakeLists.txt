@@ -13,6 +13,7 @@ option(MURK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(MURK_BUILD_TESTS "Build the unit tests" ON)
 option(MURK_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(MURK_BUILD_CLIENT "Build the tracker client in client/" ON)
+option(MURK_FUZZ "Instrument everything for libFuzzer and build the fuzz targets (clang)" OFF)
 
 # Warning flags travel with this INTERFACE target; every murk target links it.
 add_library(murk_warnings INTERFACE)
@@ -20,8 +21,15 @@ add_library(murk::warnings ALIAS murk_warnings)
 target_compile_options(murk_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
-  -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough
-  -Wno-restrict)  # GCC 12 false positive on std::string concatenation at -O3 (GCC bug 105329)
+  -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 false positive on std::string concatenation at -O3 (GCC bug 105329).
+  target_compile_options(murk_warnings INTERFACE -Wno-restrict)
+endif()
+if(MURK_FUZZ)
+  target_compile_options(murk_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  target_link_options(murk_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 if(MURK_SANITIZE)
   target_compile_options(murk_warnings INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

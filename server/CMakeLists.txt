@@ -27,3 +27,11 @@ target_link_libraries(murk_api PUBLIC murk::conversion murk::store gRPC::grpc++ 
 
 add_executable(murk-server main.cpp)
 target_link_libraries(murk-server PRIVATE murk::api murk::warnings)
+
+# The fuzz target (clang only: scripts/test.sh builds it in its own tree with
+# -DMURK_FUZZ=ON and runs it for a bounded number of inputs).
+if(MURK_FUZZ)
+  add_executable(request_fuzzer fuzz/request_fuzzer.cpp)
+  target_link_libraries(request_fuzzer PRIVATE murk::conversion murk::warnings)
+  target_link_options(request_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()

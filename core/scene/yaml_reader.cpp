@@ -208,6 +208,9 @@ YAML::Node MapReader::get(const std::string& key) {
   if (!valid_) return YAML::Node(YAML::NodeType::Undefined);
   const YAML::Node& n = node_;
   const YAML::Node child = n[key];
+  // A missing key gives yaml-cpp's "zombie" node, whose Type() throws; callers
+  // get a plain undefined node instead (found by the request fuzzer).
+  if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
   diag_.note_line(path(key), line_of(child));
   return child;
 }

@@ -128,3 +128,24 @@ TEST(Conversion, ErrorsNameTheField) {
 
 }  // namespace
 }  // namespace murk::server
+
+namespace murk::server {
+namespace {
+
+// The fuzz seed with every kind of field set (tests/data/fuzz/typed_scene,
+// made with protoc --encode from a text proto) converts to a valid scene.
+TEST(Conversion, RichTypedSceneIsValid) {
+  const std::string bytes = file("tests/data/fuzz/typed_scene");
+  v1::CreateVolumeRequest r;
+  ASSERT_TRUE(r.ParseFromString(bytes.substr(1)));
+  const VolumeSpec spec = volume_spec(r, Limits{});
+  EXPECT_EQ(spec.scene.lights.size(), 3u);
+  EXPECT_EQ(spec.scene.objects.size(), 2u);
+  EXPECT_EQ(spec.scene.layers.size(), 1u);
+  EXPECT_TRUE(spec.scene.plume.has_value());
+  EXPECT_EQ(spec.settings.tolerance, 1e-3) << "the request's override wins over the scene's solver section";
+  EXPECT_EQ(spec.settings.polar, 4);
+}
+
+}  // namespace
+}  // namespace murk::server
