@@ -16,6 +16,7 @@ packages=(
   libssl-dev openssl   # TLS: test certificates for the server
   nlohmann-json3-dev   # ground-truth and report JSON (client/)
   clang-14 libclang-rt-14-dev  # libFuzzer for the request-conversion fuzz target
+  python3-matplotlib   # bench/tradeoff_plot.py: the error-against-time plot of docs/tradeoff.md
 )
 
 missing=()
