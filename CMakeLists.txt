@@ -47,6 +47,10 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 
+if(MURK_BUILD_TESTS)
+  enable_testing()  # before any folder that adds tests (bench/ adds a short load test)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(cli)
 # The service and the client (each folder carries its own find_package calls).
@@ -60,7 +64,6 @@ if(MURK_BUILD_BENCH)
 endif()
 
 if(MURK_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

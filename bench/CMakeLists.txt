@@ -7,3 +7,14 @@ target_compile_definitions(solver_bench PRIVATE MURK_SOURCE_DIR="${CMAKE_SOURCE_
 add_executable(tradeoff tradeoff.cpp)
 target_link_libraries(tradeoff PRIVATE murk::reference murk::render murk::solver yaml-cpp murk::warnings)
 target_compile_definitions(tradeoff PRIVATE MURK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The service under load (docs/server.md): 8 streaming clients, bounded in time.
+if(TARGET murk_service_client)
+  add_executable(server_load server_load.cpp)
+  target_link_libraries(server_load PRIVATE murk::api murk::service_client murk::warnings)
+  target_compile_definitions(server_load PRIVATE MURK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(MURK_BUILD_TESTS)
+    # A short run in the test suite: no error, no frame lost or out of order.
+    add_test(NAME bench.server_load_short COMMAND server_load --clients 8 --frames 5 --width 64 --height 48 --seconds 120)
+  endif()
+endif()

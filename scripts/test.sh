@@ -33,5 +33,5 @@ cmake --build build/fuzz -j "$jobs" --target request_fuzzer
 corpus=$(mktemp -d)
 cp tests/data/fuzz/* "$corpus"/
 build/fuzz/server/request_fuzzer -seed=1 -runs="${MURK_FUZZ_RUNS:-30000}" -max_len=4096 -timeout=10 \
-  -artifact_prefix=build/fuzz/ "$corpus" 2>&1 | tail -n 3
+  -artifact_prefix=build/fuzz/ "$corpus" 2>&1 | tail -n 30
 rm -rf "$corpus"
