@@ -59,6 +59,12 @@ foreach(dir proto server client)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# Installed beside the programs: the example scenes, render files and campaigns.
+install(DIRECTORY scenes/ DESTINATION share/murk/scenes)
+if(TARGET murk-track)
+  install(TARGETS murk-track RUNTIME DESTINATION bin)
+endif()
+
 if(MURK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -9,3 +9,4 @@ add_executable(murk
   render_command.cpp)
 target_link_libraries(murk PRIVATE murk::render murk::reference murk::solver murk::image murk::scene murk::optics murk::spectral murk::warnings)
 target_include_directories(murk PRIVATE ${MURK_INCLUDE_ROOT})
+install(TARGETS murk RUNTIME DESTINATION bin)

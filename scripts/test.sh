@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install-deps.sh
+bash scripts/install-runtime-deps.sh
 
 jobs=${MURK_JOBS:-2}
 generator=()
@@ -18,7 +19,7 @@ build() {  # build DIR TYPE [extra cmake args]
   cmake --build "$dir" -j "$jobs"
 }
 
-build build/release Release
+MURK_JOBS=$jobs bash scripts/build.sh build/release
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 
 build build/asan RelWithDebInfo -DMURK_SANITIZE=ON
