@@ -1,0 +1,22 @@
+# A straight pass across the survey scene's cable (the campaigns' second
+# trajectory): the cable enters the view, crosses it and leaves, so the frames
+# before and after measure false alarms. Camera as in survey_follow_cable.yaml.
+camera:
+  width: 320
+  height: 240
+  fov_deg: 70
+  distortion: {k1: -0.12, k2: 0.03}
+  flat_port: true
+  vignetting: 0.3
+  tilt_deg: 90
+  sensor: cie_srgb
+  auto_exposure: true
+  noise: {full_well_e: 10000, read_noise_e: 5, seed: 5}
+trajectory:
+  frame_rate: 2
+  generator:
+    type: straight_pass
+    from: [-1, -3.8]
+    to: [-1, 3.8]
+    altitude: 2.0
+    speed: 0.5

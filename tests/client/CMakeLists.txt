@@ -1,0 +1,17 @@
+# The cable tracker, its evaluation, and murk-track on murk's own frames.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(murk_synthetic_frames STATIC synthetic_frames.cpp)
+target_link_libraries(murk_synthetic_frames PUBLIC murk::evaluation murk::tracker PRIVATE opencv_imgproc murk::warnings)
+
+murk_unit_test(camera_intrinsics_test camera_intrinsics_test.cpp murk::tracker opencv_calib3d opencv_imgproc)
+murk_unit_test(cable_line_test cable_line_test.cpp murk::tracker)
+murk_unit_test(tracker_params_test tracker_params_test.cpp murk::tracker murk::scene)
+murk_unit_test(track_filter_test track_filter_test.cpp murk::tracker)
+murk_unit_test(cable_tracker_test cable_tracker_test.cpp murk_synthetic_frames opencv_imgproc)
+murk_unit_test(frame_truth_test frame_truth_test.cpp murk::evaluation)
+murk_unit_test(frame_match_test frame_match_test.cpp murk::evaluation)
+murk_unit_test(sequence_metrics_test sequence_metrics_test.cpp murk::evaluation)
+murk_unit_test(sequence_evaluator_test sequence_evaluator_test.cpp murk_synthetic_frames)
+murk_unit_test(report_writer_test report_writer_test.cpp murk::evaluation nlohmann_json::nlohmann_json)
+murk_unit_test(campaign_test campaign_test.cpp murk::evaluation murk::scene)

@@ -1,0 +1,94 @@
+// The match of a detected centreline against the truth on hand-made cases
+// with exact answers (docs/evaluation.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "murk/client/evaluation/frame_match.h"
+
+using namespace murk::evaluation;
+using Runs = std::vector<std::vector<cv::Point2d>>;
+
+namespace {
+constexpr double width = 320;  // tolerance 16 px
+
+std::vector<cv::Point2d> vertical(double x, double y0, double y1, int n = 11) {
+  std::vector<cv::Point2d> v;
+  for (int i = 0; i < n; ++i) v.emplace_back(x, y0 + (y1 - y0) * i / (n - 1));
+  return v;
+}
+}  // namespace
+
+TEST(FrameMatch, ParallelOffsetIsTheDistance) {
+  const FrameMatch m = match_undistorted({vertical(100, 0, 200)}, vertical(103, -50, 250, 2), width, {});
+  EXPECT_EQ(m.truth, TruthKind::visible);
+  ASSERT_TRUE(m.overlaps);
+  EXPECT_DOUBLE_EQ(m.overlap, 1.0);
+  EXPECT_NEAR(m.offset_px, 3.0, 1e-9);
+  EXPECT_NEAR(m.angle_deg, 0.0, 1e-6);
+  EXPECT_TRUE(m.correct);
+}
+
+TEST(FrameMatch, TiltedLineGivesItsMeanDistanceAndAngle) {
+  // Through (100, 0) at 3 degrees: distance y tan 3deg, mean over y in (0, 200) = 100 tan 3deg.
+  const double tan3 = std::tan(3.0 * std::numbers::pi / 180);
+  const FrameMatch m = match_undistorted({vertical(100, 0, 200)}, {{100, 0}, {100 + 200 * tan3, 200}}, width, {});
+  EXPECT_NEAR(m.offset_px, 100 * tan3, 1e-6);
+  EXPECT_NEAR(m.angle_deg, 3.0, 1e-6);
+  EXPECT_TRUE(m.correct);
+  const double tan6 = std::tan(6.0 * std::numbers::pi / 180);
+  const FrameMatch steep = match_undistorted({vertical(100, 0, 200)}, {{90, 0}, {90 + 200 * tan6, 200}}, width, {});
+  EXPECT_NEAR(steep.angle_deg, 6.0, 1e-6);
+  EXPECT_FALSE(steep.correct) << "beyond 5 degrees";
+}
+
+TEST(FrameMatch, OffsetBeyondFivePercentOfTheWidthIsWrong) {
+  EXPECT_TRUE(match_undistorted({vertical(100, 0, 200)}, vertical(115.9, 0, 200, 2), width, {}).correct);
+  const FrameMatch m = match_undistorted({vertical(100, 0, 200)}, vertical(116.1, 0, 200, 2), width, {});
+  EXPECT_NEAR(m.offset_px, 16.1, 1e-9);
+  EXPECT_FALSE(m.correct);
+}
+
+TEST(FrameMatch, ShortDetectionCoversTooLittle) {
+  // Covers y in [0, 80] of [0, 200]: 102 of the 256 samples.
+  const FrameMatch m = match_undistorted({vertical(100, 0, 200)}, vertical(100, 0, 80, 2), width, {});
+  EXPECT_NEAR(m.overlap, 102.0 / 256.0, 1e-12);
+  EXPECT_NEAR(m.offset_px, 0.0, 1e-9);
+  EXPECT_FALSE(m.correct);
+}
+
+TEST(FrameMatch, GapsBetweenRunsDoNotCount) {
+  const FrameMatch m = match_undistorted({vertical(100, 0, 80), vertical(100, 120, 200)}, vertical(102, 0, 200, 2),
+                                         width, {});
+  EXPECT_DOUBLE_EQ(m.overlap, 1.0);
+  EXPECT_NEAR(m.offset_px, 2.0, 1e-9);
+  EXPECT_TRUE(m.correct);
+}
+
+TEST(FrameMatch, CrossingDetectionDoesNotOverlap) {
+  const FrameMatch m = match_undistorted({vertical(100, 0, 200)}, {{0, 100}, {320, 100}}, width, {});
+  EXPECT_FALSE(m.correct);
+  EXPECT_LT(m.overlap, 0.01);
+}
+
+TEST(FrameMatch, ShortTruthIsMarginalAndNoTruthAbsent) {
+  EXPECT_EQ(match_undistorted({vertical(100, 0, 10)}, vertical(100, 0, 10, 2), width, {}).truth, TruthKind::marginal);
+  EXPECT_FALSE(match_undistorted({vertical(100, 0, 10)}, vertical(100, 0, 10, 2), width, {}).correct);
+  EXPECT_EQ(match_undistorted({}, vertical(100, 0, 10, 2), width, {}).truth, TruthKind::absent);
+  EXPECT_FALSE(match_undistorted({vertical(100, 0, 200)}, {}, width, {}).overlaps);
+}
+
+TEST(FrameMatch, MeasuresInUndistortedPixels) {
+  // A straight line in undistorted pixels bends in the frame; undistorted
+  // again, a parallel detection 4 px away measures 4 px.
+  FrameTruth t;
+  t.intrinsics = {320, 240, 230, 230, 160, 120, {-0.25, 0.06, 0, 0, 0}};
+  t.cable_visible = true;
+  t.centreline = {murk::tracker::distort_pixels(t.intrinsics, vertical(60, 10, 230, 23))};
+  const auto detection = murk::tracker::distort_pixels(t.intrinsics, vertical(64, 0, 240, 25));
+  const FrameMatch m = match_frame(t, detection, {});
+  EXPECT_NEAR(m.offset_px, 4.0, 1e-3);
+  EXPECT_NEAR(m.angle_deg, 0.0, 1e-3);
+  EXPECT_TRUE(m.correct);
+}
