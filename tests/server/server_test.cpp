@@ -188,6 +188,34 @@ TEST(Server, RestartKeepsSolvedVolumes) {
   fs::remove_all(dir);
 }
 
+TEST(Server, CacheEvictsTheLeastRecentlyUsed) {
+  const std::string dir = temp_dir("cache");
+  auto o = options(dir);
+  o.store.cache_bytes = 1;  // room for the newest volume only
+  server::Server server(o);
+  ServiceClient c(client_for(server.port()));
+  std::string other = data("small_coastal.yaml");
+  other.replace(other.find("grid: [8, 8, 6]"), 15, "grid: [6, 6, 6]");
+  const std::string a = c.create_volume(data("small_coastal.yaml")).volume().name();
+  c.wait_solved(a);
+  const std::string b = c.create_volume(other).volume().name();
+  c.wait_solved(b);  // b is cached, a was evicted
+  auto frame = [&](const std::string& name) {
+    v1::RenderFrameRequest r;
+    r.set_volume(name);
+    r.set_render_yaml(data("small_pass.render.yaml"));
+    return c.render_frame(r).image().data().size();
+  };
+  EXPECT_GT(frame(a), 0u);  // miss: read back from its file
+  EXPECT_GT(frame(a), 0u);  // hit
+  EXPECT_GT(frame(b), 0u);  // miss: a's load evicted it
+  EXPECT_GT(frame(a), 0u);  // miss again
+  const auto s = c.stats();
+  EXPECT_EQ(s.cache_hits(), 1);
+  EXPECT_EQ(s.cache_misses(), 3);
+  fs::remove_all(dir);
+}
+
 TEST(Server, BadRequestsGetTheirCodes) {
   const std::string dir = temp_dir("bad");
   auto o = options(dir);
