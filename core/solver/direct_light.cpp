@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "murk/core/solver/march.h"
@@ -247,14 +248,43 @@ double sky_radiance_in_water(const scene::SceneDesc& scene, const Boundaries& b,
   return 0.0;
 }
 
+std::vector<Eigen::Vector3d> lamp_images(const Grid& g, const Boundaries& b, const std::vector<BandMedium>& media) {
+  std::vector<Vec3> images{Vec3::Zero()};
+  if (!b.periodic_x && !b.periodic_y) return images;
+  double k_min = std::numeric_limits<double>::infinity();
+  for (const auto& m : media)
+    for (double k : m.sigma_t) k_min = std::min(k_min, k);
+  const double reach = kLampImageDepth / std::max(k_min, 1e-9);
+  const Vec3 size = g.extent();
+  auto cells = [&](bool periodic, double l) {
+    return periodic ? std::min(kMaxLampImages, static_cast<int>(std::ceil(reach / l))) : 0;
+  };
+  const int mx = cells(b.periodic_x, size.x()), my = cells(b.periodic_y, size.y());
+  for (int i = -mx; i <= mx; ++i)
+    for (int j = -my; j <= my; ++j) {
+      const Vec3 off(i * size.x(), j * size.y(), 0.0);
+      if ((i || j) && off.norm() <= reach) images.push_back(off);
+    }
+  std::stable_sort(images.begin() + 1, images.end(),
+                   [](const Vec3& a, const Vec3& c) { return a.squaredNorm() < c.squaredNorm(); });
+  return images;
+}
+
 std::vector<DirectBeam> direct_beams_at(const scene::SceneDesc& scene, const Grid& g,
                                         const Boundaries& b, const std::vector<BandMedium>& media,
                                         const scene::ObjectSet& objects, const Eigen::Vector3d& p) {
+  return direct_beams_at(scene, g, b, media, objects, lamp_images(g, b, media), p);
+}
+
+std::vector<DirectBeam> direct_beams_at(const scene::SceneDesc& scene, const Grid& g,
+                                        const Boundaries& b, const std::vector<BandMedium>& media,
+                                        const scene::ObjectSet& objects,
+                                        const std::vector<Eigen::Vector3d>& images, const Eigen::Vector3d& p) {
   const int nb = static_cast<int>(media.size());
   std::vector<DirectBeam> beams;
-  // Optical depth along a straight path inside the grid (no wrapping needed for
-  // lamps inside the domain; the sun's path runs straight up to the surface).
-  auto transmittance = [&](const Vec3& from, const Vec3& d, double len, std::vector<double>& out) {
+  // Optical depth along a straight path from a point inside the grid (wrapping
+  // round periodic sides; the sun's path runs straight up to the surface).
+  auto transmittance = [&](const Vec3& from, const Vec3& d, double len, bool shadows, std::vector<double>& out) {
     std::vector<double> tau(static_cast<std::size_t>(nb), 0.0);
     const bool uniform = std::all_of(media.begin(), media.end(), [](const BandMedium& m) { return m.stride == 0; });
     if (uniform) {
@@ -266,31 +296,38 @@ std::vector<DirectBeam> direct_beams_at(const scene::SceneDesc& scene, const Gri
         return true;
       });
     }
-    const bool shadowed = !objects.empty() && objects.intersect(from, d, 1e-9, len).has_value();
+    const bool shadowed = shadows && !objects.empty() && objects.intersect(from, d, 1e-9, len).has_value();
     out.resize(static_cast<std::size_t>(nb));
     for (int k = 0; k < nb; ++k) out[k] = shadowed ? 0.0 : std::exp(-tau[k]);
   };
   std::vector<double> t;
   for (const auto& light : scene.lights) {
     if (const auto* lamp = std::get_if<scene::LampDesc>(&light.light)) {
-      const Vec3 pos = scene::world_position(*lamp, scene.vehicle);
-      const Vec3 to = p - pos;
-      const double r = to.norm();
-      if (r < 1e-12) continue;  // at the lamp itself the beam is undefined
-      const Vec3 d = to / r;
       const Vec3 axis = lamp->mount == scene::Mount::vehicle
                             ? (scene::world_from_vehicle(scene.vehicle) * lamp->direction).normalized()
                             : lamp->direction;
-      transmittance(pos, d, r, t);
-      DirectBeam beam{d, std::vector<double>(static_cast<std::size_t>(nb))};
-      const double f = lamp->falloff(d.dot(axis)) / (r * r);
-      for (int k = 0; k < nb; ++k) beam.irradiance[k] = lamp->intensity_w_sr[k] * f * t[k];
-      beams.push_back(beam);
+      for (const Vec3& off : images) {
+        const Vec3 pos = scene::world_position(*lamp, scene.vehicle) + off;
+        const Vec3 to = p - pos;
+        const double r = to.norm();
+        if (r < 1e-12) continue;  // at the lamp itself the beam is undefined
+        const Vec3 d = to / r;
+        const double f = lamp->falloff(d.dot(axis)) / (r * r);
+        if (!(f > 0.0) && !off.isZero()) continue;
+        // A copy lies outside the grid: march back from p (inside), wrapping
+        // round the sides; objects shadow only the lamp itself (as the loading's
+        // wrapped rays and the reference do).
+        if (off.isZero()) transmittance(pos, d, r, true, t);
+        else transmittance(p, -d, r, false, t);
+        DirectBeam beam{d, std::vector<double>(static_cast<std::size_t>(nb))};
+        for (int k = 0; k < nb; ++k) beam.irradiance[k] = lamp->intensity_w_sr[k] * f * t[k];
+        beams.push_back(beam);
+      }
     } else if (const auto* sun = std::get_if<scene::SunDesc>(&light.light)) {
       const SunInWater sw = sun_in_water(*sun, b);
       const double top = g.origin.z() + g.extent().z();
       const double len = (top - p.z()) / -sw.direction.z();
-      transmittance(p, -sw.direction, len, t);
+      transmittance(p, -sw.direction, len, true, t);
       DirectBeam beam{sw.direction, std::vector<double>(static_cast<std::size_t>(nb))};
       // Horizontal irradiance is kept through the surface (times T); on a plane
       // facing the refracted beam it is that over the beam's cosine.

@@ -60,9 +60,26 @@ struct DirectBeam {
   Eigen::Vector3d direction;
   std::vector<double> irradiance;  // W/m^2 per band
 };
+// In a periodic slab the lamps' periodic copies light every point too (the
+// loading folds their light in by wrapping rays around the sides); objects
+// shadow only the lamp itself, as in the reference.
 std::vector<DirectBeam> direct_beams_at(const scene::SceneDesc& scene, const Grid& grid,
                                         const Boundaries& b, const std::vector<BandMedium>& media,
                                         const scene::ObjectSet& objects, const Eigen::Vector3d& p);
+// The same with the lamps' copies given (lamp_images), for callers at many points.
+std::vector<DirectBeam> direct_beams_at(const scene::SceneDesc& scene, const Grid& grid,
+                                        const Boundaries& b, const std::vector<BandMedium>& media,
+                                        const scene::ObjectSet& objects,
+                                        const std::vector<Eigen::Vector3d>& images, const Eigen::Vector3d& p);
+
+// Lateral offsets of the periodic copies of a lamp whose direct light matters:
+// the lamp itself (zero) first, then the copies by increasing distance, out to
+// kLampImageDepth optical depths of the clearest band (K'), at most
+// kMaxLampImages cells either way. Just {0} with open sides.
+inline constexpr double kLampImageDepth = 12.0;  // e^-12 = 6e-6
+inline constexpr int kMaxLampImages = 24;
+std::vector<Eigen::Vector3d> lamp_images(const Grid& grid, const Boundaries& b,
+                                         const std::vector<BandMedium>& media);
 
 // The sun's direction of travel in the water (refracted at a water_surface top),
 // and the fraction of its horizontal irradiance that enters.

@@ -91,6 +91,71 @@ TEST(Solver, BeerLambertFromAPointLight) {
   for (const auto& b : v.report.bands) EXPECT_EQ(b.method, "single scattering");
 }
 
+TEST(Solver, BeerLambertFromAPointLightAndItsCopiesInAPeriodicSlab) {
+  // A lamp in a 3 m periodic slab is an infinite lattice of lamps 3 m apart:
+  // the direct light at a point is the sum over every copy (here summed by
+  // brute force far beyond where it matters).
+  const SolvedVolume v = solve_yaml(R"(
+domain: {size: [3, 3, 3], origin: [-1.5, -1.5, 0], lateral: periodic, bottom: open}
+water: {absorption: 0.3, scattering: 0.0, phase: isotropic}
+lights: [{type: point, position: [0.1, -0.2, 2.5], power_w: 100, spectrum: [[380, 1], [780, 1]]}]
+spectrum: {bands: [450, 550]}
+solver: {grid: [6, 6, 6], directions: S4, sh_order: 1}
+)");
+  const solver::LightField field(v);
+  const Eigen::Vector3d lamp(0.1, -0.2, 2.5);
+  const auto& desc = std::get<scene::LampDesc>(v.scene.lights[0].light);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(1.3, 0.4, 1.1), Eigen::Vector3d(-1.4, 1.45, 0.2)}) {
+    double lattice = 0.0;
+    for (int i = -80; i <= 80; ++i)
+      for (int j = -80; j <= 80; ++j) {
+        const double r = (p - lamp - Eigen::Vector3d(3.0 * i, 3.0 * j, 0.0)).norm();
+        lattice += std::exp(-0.3 * r) / (r * r);
+      }
+    const auto probe = field.probe(p, {}, 4);
+    for (int k = 0; k < field.bands(); ++k) {
+      const double exact = desc.intensity_w_sr[k] * lattice;
+      EXPECT_NEAR(probe.direct_scalar[k] / exact, 1.0, 1e-4) << "at " << p.transpose() << " band " << k;
+      EXPECT_NEAR(probe.e_scalar[k], probe.direct_scalar[k], 1e-12) << "no scattering, no diffuse light";
+    }
+  }
+  expect_balanced(v, 1e-9, "periodic absorbing slab");
+}
+
+TEST(Solver, PeriodicSlabMatchesAnOpenSlabFilledWithTheLampsCopies) {
+  // The same scattering water twice: a 2 m periodic slab with one lamp, and an
+  // open 10 m slab with the lamp's 5 x 5 copies. In the middle 2 m the two
+  // differ by the copies further out and the light lost through the open
+  // sides (both below 1 % here) and by their discretisations (the periodic
+  // solve carries the copies' light across its sides, the open one inside).
+  const std::string water = R"(
+water: {absorption: 0.6, scattering: 0.9, phase: {type: henyey_greenstein, g: 0.6}}
+seabed: {albedo: 0.3}
+spectrum: {bands: [500]}
+)";
+  const SolvedVolume periodic = solve_yaml(water + R"(
+domain: {size: [2, 2, 2], origin: [-1, -1, 0], lateral: periodic}
+lights: [{type: point, position: [0, 0, 1.6], power_w: 20}]
+solver: {grid: [6, 6, 6], directions: S8, sh_order: 3}
+)", 1e-6);
+  std::string copies = "lights:\n";
+  for (int i = -2; i <= 2; ++i)
+    for (int j = -2; j <= 2; ++j)
+      copies += "  - {type: point, position: [" + std::to_string(2 * i) + ", " + std::to_string(2 * j) + ", 1.6], power_w: 20}\n";
+  const SolvedVolume open = solve_yaml(water + copies + R"(
+domain: {size: [10, 10, 2], origin: [-5, -5, 0]}
+solver: {grid: [30, 30, 6], directions: S8, sh_order: 3}
+)", 1e-6);
+  const solver::LightField fp(periodic), fo(open);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.5, 0.3, 0.4), Eigen::Vector3d(-0.8, 0.9, 1.2),
+                                  Eigen::Vector3d(0.95, -0.95, 1.9)}) {
+    const auto a = fp.probe(p, {}, 8), b = fo.probe(p, {}, 8);
+    EXPECT_NEAR(a.direct_scalar[0] / b.direct_scalar[0], 1.0, 0.01) << "direct at " << p.transpose();
+    EXPECT_NEAR(a.e_scalar[0] / b.e_scalar[0], 1.0, 0.02)
+        << "E_0 at " << p.transpose() << ": periodic " << a.e_scalar[0] << ", open with copies " << b.e_scalar[0];
+  }
+}
+
 TEST(Solver, BeerLambertForACollimatedBeamThroughTheSurface) {
   for (const char* top : {"open", "water_surface"}) {
     const std::string yaml = std::string(R"(
