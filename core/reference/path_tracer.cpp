@@ -83,11 +83,12 @@ ReferenceProbe reference_probe(const scene::SceneDesc& scene, const Eigen::Vecto
   r.e_up = quantity(1);
   r.e_scalar = quantity(2);
   for (std::size_t d = 0; d < nd; ++d) r.radiance.push_back(quantity(3 + d));
-  // The direct beams, exactly (no randomness for homogeneous and layered water).
+  // The direct beams, exactly (no randomness for homogeneous and layered water;
+  // every periodic copy of a lamp summed).
   r.direct_scalar.assign(static_cast<std::size_t>(nb), 0.0);
   Rng rng(options.seed ^ 0xabcdefULL);
   for (int k = 0; k < nb; ++k)
-    tracer.each_beam(k, point, rng, [&](const Vec3& d, double e) {
+    tracer.each_beam_all_copies(k, point, rng, [&](const Vec3& d, double e) {
       r.direct_scalar[k] += e;
       r.e_scalar.mean[k] += e;
       if (d.z() < 0)

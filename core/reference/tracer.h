@@ -118,6 +118,10 @@ class Tracer {
   // layered water, unbiased (ratio tracking) through a plume.
   template <class F>
   void each_beam(int band, const Vec3& y, Rng& rng, F&& f) const;
+  // The same with every periodic copy summed instead of one drawn at random:
+  // for a probe's direct part, which is computed once, not per path.
+  template <class F>
+  void each_beam_all_copies(int band, const Vec3& y, Rng& rng, F&& f) const;
 
  private:
   struct Lamp {
@@ -125,7 +129,7 @@ class Tracer {
     const scene::LampDesc* desc;
   };
   template <class F>
-  void each_lamp_beam(int band, const Vec3& y, Rng& rng, F&& f) const;
+  void each_lamp_beam(int band, const Vec3& y, Rng& rng, bool all_copies, F&& f) const;
   template <class F>
   void sun_beam(int band, const Vec3& y, Rng& rng, F&& f) const;
   // Single scattering of every lamp into the ray p + t dir, t in [0, t_max],
@@ -177,15 +181,21 @@ class Tracer {
 
 template <class F>
 void Tracer::each_beam(int band, const Vec3& y, Rng& rng, F&& f) const {
-  each_lamp_beam(band, y, rng, f);
+  each_lamp_beam(band, y, rng, false, f);
   sun_beam(band, y, rng, f);
 }
 
 template <class F>
-void Tracer::each_lamp_beam(int band, const Vec3& y, Rng& rng, F&& f) const {
+void Tracer::each_beam_all_copies(int band, const Vec3& y, Rng& rng, F&& f) const {
+  each_lamp_beam(band, y, rng, true, f);
+  sun_beam(band, y, rng, f);
+}
+
+template <class F>
+void Tracer::each_lamp_beam(int band, const Vec3& y, Rng& rng, bool all_copies, F&& f) const {
   const BandWater& w = water_[static_cast<std::size_t>(band)];
-  for (const auto& lamp : lamps_)
-    each_image(rng, [&](const Vec3& off, double weight) {
+  for (const auto& lamp : lamps_) {
+    auto beam = [&](const Vec3& off, double weight) {
       const Vec3 pos = lamp.pos + off;
       const Vec3 to = y - pos;
       const double r2 = to.squaredNorm();
@@ -198,7 +208,12 @@ void Tracer::each_lamp_beam(int band, const Vec3& y, Rng& rng, F&& f) const {
       if (i <= 0.0) return;
       if (off.isZero() && !objects_.empty() && objects_.intersect(pos, d, 1e-9, r - 1e-9)) return;
       f(d, i * transmittance(w, pos, y, rng));
-    });
+    };
+    if (all_copies)
+      for (const Vec3& off : lamp_images_) beam(off, 1.0);
+    else
+      each_image(rng, beam);
+  }
 }
 
 template <class G>

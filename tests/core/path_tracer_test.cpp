@@ -37,6 +37,33 @@ lights: [{type: point, position: [2, 2, 2], power_w: 10}]
   EXPECT_EQ(r.radiance[0].mean[0], 0.0);
 }
 
+TEST(PathTracer, DirectLightInAPeriodicSlabSumsEveryCopyOfTheLamp) {
+  // A lamp in a 3 m periodic slab is a lattice of lamps: a probe's direct part
+  // is computed once, so it must be the exact sum over the copies (drawing one
+  // copy at random would make it a single-sample estimate with no error bar).
+  const auto s = scene::load_scene_string(R"(
+domain: {size: [3, 3, 3], origin: [-1.5, -1.5, 0], lateral: periodic, bottom: open}
+water: {absorption: 0.3, scattering: 0.0, phase: isotropic}
+spectrum: {bands: [500]}
+lights: [{type: point, position: [0.1, -0.2, 2.5], power_w: 10}]
+)");
+  const auto& lamp = std::get<scene::LampDesc>(s.lights[0].light);
+  const Eigen::Vector3d p(1.3, 0.4, 1.1), at(0.1, -0.2, 2.5);
+  double lattice = 0.0;
+  for (int i = -80; i <= 80; ++i)
+    for (int j = -80; j <= 80; ++j) {
+      const double r = (p - at - Eigen::Vector3d(3.0 * i, 3.0 * j, 0.0)).norm();
+      lattice += std::exp(-0.3 * r) / (r * r);
+    }
+  reference::ReferenceOptions o;
+  o.paths = 200;
+  for (std::uint64_t seed : {1, 2}) {
+    o.seed = seed;
+    const auto r = reference::reference_probe(s, p, {}, o);
+    EXPECT_NEAR(r.e_scalar.mean[0] / (lamp.intensity_w_sr[0] * lattice), 1.0, 1e-6) << "seed " << seed;
+  }
+}
+
 TEST(PathTracer, IsSeededAndIndependentOfThreads) {
   const auto s = scene::load_scene_string(kSmallCoastal);
   reference::ReferenceOptions o;
