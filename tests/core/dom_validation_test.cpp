@@ -1,4 +1,4 @@
-// The DOM solver against the Monte Carlo reference on six small scenes that
+// The DOM solver against the Monte Carlo reference on seven small scenes that
 // span clear to turbid water, isotropic to Petzold phase functions, point and
 // spot lamps and the sun, open and periodic sides. Quantity: scalar
 // irradiance E_0 (direct beams included) at two points per scene.
@@ -8,10 +8,7 @@
 // quadrature refined (for a method converging at first order, the error of
 // the coarse solve is about twice the coarse-to-fine change), + 1 % for what
 // the refinement does not see (the probe's own 16 x 32 directions, float
-// sources). The larger versions are in bench/tradeoff. (A lamp in a periodic
-// slab is not here: the DOM misses a third to a half of E_0 there, its
-// probes seeing no direct light from the lamp's periodic copies; see
-// docs/tradeoff.md.)
+// sources). The larger versions are in bench/tradeoff.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,6 +87,17 @@ solver: {grid: [12, 12, 9], directions: S8, sh_order: 5}
 )",
      {0.6, 0.3, 0.3},
      {-1.0, 1.0, 1.0}},
+    {"point lamp in a periodic slab, HG 0.6",
+     R"(
+domain: {size: [3, 3, 3], origin: [-1.5, -1.5, 0], lateral: periodic}
+spectrum: {bands: [450, 550]}
+water: {absorption: 0.25, scattering: 0.35, phase: {type: henyey_greenstein, g: 0.6}}
+seabed: {albedo: 0.3}
+lights: [{type: point, position: [0, 0, 2.5], power_w: 20}]
+solver: {grid: [9, 9, 9], directions: S8, sh_order: 5}
+)",
+     {1.4, 1.4, 1.0},
+     {-1.2, 1.0, 2.0}},
     {"layers and a plume, Fournier-Forand, point lamp, open",
      R"(
 domain: {size: [4, 4, 3], origin: [-2, -2, 0]}
@@ -150,4 +158,4 @@ TEST_P(DomValidation,
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SixScenes, DomValidation, testing::Range(0, 6));
+INSTANTIATE_TEST_SUITE_P(SevenScenes, DomValidation, testing::Range(0, 7));
