@@ -4,7 +4,7 @@
 # store, solves the example scene, streams a survey along the cable, runs the
 # tracker on the frames and prints the detection rate and where the report and
 # the frames are. The server is stopped (SIGTERM) at the end.
-#   scripts/quickstart.sh [--campaign FILE] [-o DIR] [--port N] [--build-dir DIR] [--no-install]
+#   scripts/quickstart.sh [--campaign FILE] [-o DIR] [--port N] [--build-dir DIR] [--no-install] [--no-build]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,6 +13,7 @@ out=quickstart
 port=50051
 build=build/release
 install=1
+build_step=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --campaign) campaign=$2; shift 2 ;;
@@ -20,6 +21,7 @@ while [ $# -gt 0 ]; do
     --port) port=$2; shift 2 ;;
     --build-dir) build=$2; shift 2 ;;
     --no-install) install=0; shift ;;
+    --no-build) build_step=0; shift ;;
     *) echo "quickstart: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -28,7 +30,7 @@ if [ "$install" = 1 ]; then
   bash scripts/install-deps.sh
   bash scripts/install-runtime-deps.sh
 fi
-bash scripts/build.sh "$build"
+[ "$build_step" = 1 ] && bash scripts/build.sh "$build"
 
 mkdir -p "$out"
 address=127.0.0.1:$port

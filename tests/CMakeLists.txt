@@ -16,3 +16,8 @@ foreach(dir server client)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The quick start's flow end to end on a small scene (server, solve, stream, tracker, report).
+if(TARGET murk-track AND TARGET murk-server)
+  add_test(NAME e2e.quickstart COMMAND bash ${CMAKE_SOURCE_DIR}/tests/e2e/quickstart_test.sh ${CMAKE_BINARY_DIR})
+endif()
