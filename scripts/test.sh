@@ -22,7 +22,7 @@ build() {  # build DIR TYPE [extra cmake args]
 MURK_JOBS=$jobs bash scripts/build.sh build/release
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 
-build build/asan RelWithDebInfo -DMURK_SANITIZE=ON
+build build/asan RelWithDebInfo -DMURK_SANITIZE=ON -DMURK_BUILD_BENCH=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -L unit
 
