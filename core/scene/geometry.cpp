@@ -8,9 +8,17 @@
 namespace murk::scene {
 
 std::vector<Vec3> cable_centreline(const CableDesc& c, int per_span) {
-  if (c.curve == CurveKind::polyline || c.points.size() < 3) return c.points;
   std::vector<Vec3> out;
   const std::size_t n = c.points.size();
+  if (c.curve == CurveKind::polyline || n < 3) {
+    // Straight spans, still sampled per_span times: callers sample the
+    // centreline (a two-point cable once gave only its two far ends).
+    for (std::size_t s = 0; s + 1 < n; ++s)
+      for (int k = 0; k < per_span; ++k)
+        out.push_back(c.points[s] + (c.points[s + 1] - c.points[s]) * (double(k) / per_span));
+    if (n > 0) out.push_back(c.points.back());
+    return out;
+  }
   auto p = [&](std::ptrdiff_t i) {
     i = std::clamp<std::ptrdiff_t>(i, 0, static_cast<std::ptrdiff_t>(n) - 1);
     return c.points[static_cast<std::size_t>(i)];
