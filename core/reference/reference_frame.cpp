@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "murk/core/reference/tracer.h"
 
@@ -31,7 +32,12 @@ ReferenceFrame reference_frame(const scene::SceneDesc& scene, const render::Pose
   ReferenceFrame f;
   f.width = k.width;
   f.height = k.height;
-  f.bands = tracer.bands();
+  f.band_index = options.bands;
+  if (f.band_index.empty())
+    for (int b = 0; b < tracer.bands(); ++b) f.band_index.push_back(b);
+  for (int b : f.band_index)
+    if (b < 0 || b >= tracer.bands()) throw std::invalid_argument("reference frame: no band " + std::to_string(b));
+  f.bands = static_cast<int>(f.band_index.size());
   const std::size_t pixels = std::size_t(f.width) * f.height;
   const std::size_t values = pixels * std::size_t(f.bands);
   std::vector<Vec3> rays(pixels);
@@ -55,10 +61,12 @@ ReferenceFrame reference_frame(const scene::SceneDesc& scene, const render::Pose
         const std::size_t px = std::size_t(y) * f.width + x;
         for (int b = 0; b < f.bands; ++b) {
           const std::size_t i = px * std::size_t(f.bands) + b;
-          Rng rng(stream_seed(options.seed, std::uint64_t(pass), i));
+          // Streams by scene band, so a subset traces what the full frame does.
+          const int band = f.band_index[std::size_t(b)];
+          Rng rng(stream_seed(options.seed, std::uint64_t(pass), px * std::size_t(tracer.bands()) + std::size_t(band)));
           double s = 0.0, s2 = 0.0;
           for (long long p = 0; p < count; ++p) {
-            const double l = tracer.trace(b, origin, rays[px], rng, options.max_depth);
+            const double l = tracer.trace(band, origin, rays[px], rng, options.max_depth);
             s += l;
             s2 += l * l;
           }

@@ -27,10 +27,14 @@ struct FrameOptions {
   long long max_paths_per_pixel = 1 << 16;
   int threads = 0;  // 0: all cores
   int max_depth = 10000;
+  // The scene's bands to trace (indices), in order; empty: all. A subset costs
+  // proportionally less and leaves the scene (band edges, spectra) unchanged.
+  std::vector<int> bands;
 };
 
 struct ReferenceFrame {
   int width = 0, height = 0, bands = 0;
+  std::vector<int> band_index;    // the scene band of each of the `bands` values per pixel
   long long paths_per_pixel = 0;  // per band
   std::vector<float> radiance;    // W m^-2 sr^-1, [(y * width + x) * bands + band]
   std::vector<float> stderr_;     // standard error of each value, same layout
@@ -41,7 +45,8 @@ struct ReferenceFrame {
   double relative_stderr() const;
 };
 
-// Throws std::invalid_argument when the camera is outside the water.
+// Throws std::invalid_argument when the camera is outside the water or a band
+// index is out of range.
 ReferenceFrame reference_frame(const scene::SceneDesc& scene, const render::Pose& pose,
                                const render::Camera& camera, const render::CameraMount& mount,
                                const FrameOptions& options);

@@ -127,6 +127,32 @@ TEST(ReferenceFrame, IsSeededAndIndependentOfThreads) {
   EXPECT_NE(a.radiance, c.radiance);
 }
 
+TEST(ReferenceFrame, ABandSubsetTracesExactlyThoseBandsOfTheFullFrame) {
+  const auto s = scene::load_scene_string(R"(
+domain: {size: [8, 8, 4], origin: [-4, -4, 0]}
+spectrum: {bands: [450, 500, 550]}
+water: {preset: coastal}
+seabed: {albedo: 0.4}
+lights: [{type: point, mount: vehicle, offset: [0.4, 0.2, 0.5], intensity_w_sr: 10}]
+)");
+  const render::Camera camera(render::Intrinsics::from_fov(6, 4, 60.0));
+  reference::FrameOptions o;
+  o.paths_per_pixel = 4;
+  const auto all = reference::reference_frame(s, tilted_pose(), camera, {}, o);
+  o.bands = {2, 0};
+  const auto some = reference::reference_frame(s, tilted_pose(), camera, {}, o);
+  ASSERT_EQ(some.bands, 2);
+  EXPECT_EQ(some.band_index, o.bands);
+  for (std::size_t px = 0; px < some.object.size(); ++px)
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::size_t full = px * 3 + std::size_t(o.bands[k]);
+      EXPECT_EQ(some.radiance[px * 2 + k], all.radiance[full]) << "pixel " << px << " band " << o.bands[k];
+      EXPECT_EQ(some.stderr_[px * 2 + k], all.stderr_[full]) << "pixel " << px << " band " << o.bands[k];
+    }
+  o.bands = {3};
+  EXPECT_THROW(reference::reference_frame(s, tilted_pose(), camera, {}, o), std::invalid_argument);
+}
+
 TEST(ReferenceFrame, DoublesPathsToATargetStandardError) {
   const auto s = scene::load_scene_string(lamp_over_seabed("{preset: coastal}"));
   const render::Camera camera(render::Intrinsics::from_fov(8, 6, 60.0));
