@@ -206,6 +206,10 @@ TEST(Server, CacheEvictsTheLeastRecentlyUsed) {
     r.set_render_yaml(data("small_pass.render.yaml"));
     return c.render_frame(r).image().data().size();
   };
+  // Paging: one volume per page, both found, in id order.
+  const auto listed = c.list_volumes(1);
+  ASSERT_EQ(listed.size(), 2u);
+  EXPECT_LT(listed[0].name(), listed[1].name());
   EXPECT_GT(frame(a), 0u);  // miss: read back from its file
   EXPECT_GT(frame(a), 0u);  // hit
   EXPECT_GT(frame(b), 0u);  // miss: a's load evicted it
