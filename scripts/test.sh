@@ -22,13 +22,15 @@ build() {  # build DIR TYPE [extra cmake args]
 MURK_JOBS=$jobs bash scripts/build.sh build/release
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 
-build build/asan RelWithDebInfo -DMURK_SANITIZE=ON -DMURK_BUILD_BENCH=OFF
+# -O1 with line tables only: sanitizer reports keep file and line, the build stays quick.
+build build/asan RelWithDebInfo -DMURK_SANITIZE=ON -DMURK_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -L unit
 
 # The request fuzzer (clang, libFuzzer + ASan + UBSan) over the server's request
 # conversion: a fixed seed and number of inputs, so a run is bounded and repeatable.
-CXX=clang++-14 cmake -S . -B build/fuzz "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMURK_FUZZ=ON \
+CXX=clang++-14 cmake -S . -B build/fuzz "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DMURK_FUZZ=ON \
   -DMURK_BUILD_TESTS=OFF -DMURK_BUILD_BENCH=OFF -DMURK_BUILD_CLIENT=OFF >/dev/null
 cmake --build build/fuzz -j "$jobs" --target request_fuzzer
 corpus=$(mktemp -d)
