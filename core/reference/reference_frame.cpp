@@ -30,8 +30,12 @@ ReferenceFrame reference_frame(const scene::SceneDesc& scene, const render::Pose
     throw std::invalid_argument("the camera is outside the water");
   const render::Intrinsics& k = camera.intrinsics();
   ReferenceFrame f;
-  f.width = k.width;
-  f.height = k.height;
+  f.pixels = options.pixels;
+  for (const auto& q : f.pixels)
+    if (q[0] < 0 || q[0] >= k.width || q[1] < 0 || q[1] >= k.height)
+      throw std::invalid_argument("reference frame: no pixel " + std::to_string(q[0]) + "," + std::to_string(q[1]));
+  f.width = f.pixels.empty() ? k.width : static_cast<int>(f.pixels.size());
+  f.height = f.pixels.empty() ? k.height : 1;
   f.band_index = options.bands;
   if (f.band_index.empty())
     for (int b = 0; b < tracer.bands(); ++b) f.band_index.push_back(b);
@@ -46,7 +50,8 @@ ReferenceFrame reference_frame(const scene::SceneDesc& scene, const render::Pose
   for (int y = 0; y < f.height; ++y)
     for (int x = 0; x < f.width; ++x) {
       const std::size_t px = std::size_t(y) * f.width + x;
-      rays[px] = world_from_camera * camera.ray(x + 0.5, y + 0.5);
+      const auto cam = f.pixels.empty() ? std::array<int, 2>{x, y} : f.pixels[px];
+      rays[px] = world_from_camera * camera.ray(cam[0] + 0.5, cam[1] + 0.5);
       if (const auto hit =
               objects.intersect(origin, rays[px], 1e-9, 1e3 * scene.domain.size().norm()))
         f.object[px] = static_cast<int>(hit->object);
@@ -61,9 +66,10 @@ ReferenceFrame reference_frame(const scene::SceneDesc& scene, const render::Pose
         const std::size_t px = std::size_t(y) * f.width + x;
         for (int b = 0; b < f.bands; ++b) {
           const std::size_t i = px * std::size_t(f.bands) + b;
-          // Streams by scene band, so a subset traces what the full frame does.
+          // Streams by camera pixel and scene band, so a subset traces what the full frame does.
           const int band = f.band_index[std::size_t(b)];
-          Rng rng(stream_seed(options.seed, std::uint64_t(pass), px * std::size_t(tracer.bands()) + std::size_t(band)));
+          const std::size_t cam = f.pixels.empty() ? px : std::size_t(f.pixels[px][1]) * k.width + f.pixels[px][0];
+          Rng rng(stream_seed(options.seed, std::uint64_t(pass), cam * std::size_t(tracer.bands()) + std::size_t(band)));
           double s = 0.0, s2 = 0.0;
           for (long long p = 0; p < count; ++p) {
             const double l = tracer.trace(band, origin, rays[px], rng, options.max_depth);

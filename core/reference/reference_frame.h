@@ -8,6 +8,7 @@
 // delta. Every pixel and band has its own random stream, so a frame does not
 // depend on the number of threads.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -30,11 +31,15 @@ struct FrameOptions {
   // The scene's bands to trace (indices), in order; empty: all. A subset costs
   // proportionally less and leaves the scene (band edges, spectra) unchanged.
   std::vector<int> bands;
+  // The camera pixels to trace, (x, y); empty: all. Given, the frame is a
+  // strip of pixels.size() x 1 values in this order (ReferenceFrame::pixels).
+  std::vector<std::array<int, 2>> pixels;
 };
 
 struct ReferenceFrame {
   int width = 0, height = 0, bands = 0;
   std::vector<int> band_index;    // the scene band of each of the `bands` values per pixel
+  std::vector<std::array<int, 2>> pixels;  // the camera pixel of each value's pixel (a strip), or empty: the whole camera
   long long paths_per_pixel = 0;  // per band
   std::vector<float> radiance;    // W m^-2 sr^-1, [(y * width + x) * bands + band]
   std::vector<float> stderr_;     // standard error of each value, same layout
@@ -46,7 +51,7 @@ struct ReferenceFrame {
 };
 
 // Throws std::invalid_argument when the camera is outside the water or a band
-// index is out of range.
+// or pixel is out of range.
 ReferenceFrame reference_frame(const scene::SceneDesc& scene, const render::Pose& pose,
                                const render::Camera& camera, const render::CameraMount& mount,
                                const FrameOptions& options);

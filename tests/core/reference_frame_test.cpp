@@ -127,7 +127,7 @@ TEST(ReferenceFrame, IsSeededAndIndependentOfThreads) {
   EXPECT_NE(a.radiance, c.radiance);
 }
 
-TEST(ReferenceFrame, ABandSubsetTracesExactlyThoseBandsOfTheFullFrame) {
+TEST(ReferenceFrame, BandAndPixelSubsetsTraceExactlyThoseOfTheFullFrame) {
   const auto s = scene::load_scene_string(R"(
 domain: {size: [8, 8, 4], origin: [-4, -4, 0]}
 spectrum: {bands: [450, 500, 550]}
@@ -150,6 +150,19 @@ lights: [{type: point, mount: vehicle, offset: [0.4, 0.2, 0.5], intensity_w_sr: 
       EXPECT_EQ(some.stderr_[px * 2 + k], all.stderr_[full]) << "pixel " << px << " band " << o.bands[k];
     }
   o.bands = {3};
+  EXPECT_THROW(reference::reference_frame(s, tilted_pose(), camera, {}, o), std::invalid_argument);
+  // And a list of pixels: the same values, as a strip.
+  o.bands = {1};
+  o.pixels = {{5, 3}, {0, 0}, {2, 1}};
+  const auto strip = reference::reference_frame(s, tilted_pose(), camera, {}, o);
+  ASSERT_EQ(strip.width, 3);
+  ASSERT_EQ(strip.height, 1);
+  for (std::size_t i = 0; i < o.pixels.size(); ++i) {
+    const std::size_t px = std::size_t(o.pixels[i][1]) * 6 + std::size_t(o.pixels[i][0]);
+    EXPECT_EQ(strip.radiance[i], all.radiance[px * 3 + 1]) << "pixel " << px;
+    EXPECT_EQ(strip.object[i], all.object[px]) << "pixel " << px;
+  }
+  o.pixels = {{6, 0}};
   EXPECT_THROW(reference::reference_frame(s, tilted_pose(), camera, {}, o), std::invalid_argument);
 }
 
