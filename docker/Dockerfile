@@ -8,7 +8,7 @@
 # Build: every -dev package, the Release build, installed into /opt/murk.
 FROM debian:bookworm AS build
 WORKDIR /src
-COPY scripts/install-deps.sh scripts/install-runtime-deps.sh scripts/
+COPY scripts/install-deps.sh scripts/install-runtime-deps.sh scripts/apt-packages.sh scripts/
 RUN bash scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN bash scripts/build.sh build/release --install /opt/murk
@@ -19,8 +19,8 @@ CMD ["bash", "scripts/test.sh"]
 
 # Runtime: only the shared libraries, a non-root user, the server as entry point.
 FROM debian:bookworm-slim AS runtime
-COPY scripts/install-runtime-deps.sh /tmp/
-RUN bash /tmp/install-runtime-deps.sh && rm -rf /var/lib/apt/lists/* /tmp/install-runtime-deps.sh \
+COPY scripts/install-runtime-deps.sh scripts/apt-packages.sh /tmp/scripts/
+RUN bash /tmp/scripts/install-runtime-deps.sh && rm -rf /var/lib/apt/lists/* /tmp/scripts \
     && useradd --system --create-home --home-dir /home/murk murk \
     && mkdir -p /data && chown murk /data
 COPY --from=build /opt/murk /opt/murk
