@@ -98,10 +98,11 @@ struct Range {
   int first = 0, end = 0;
 };
 
-Range frame_range(int frames, int first, int max_frames, const Limits& limits) {
+Range frame_range(int frames, int first, int max_frames, const Limits& limits, const char* first_field) {
   if (first < 0 || (frames > 0 && first >= frames))
-    throw RequestError(RequestError::Kind::invalid_argument,
-                       "first_frame: must be in [0, " + std::to_string(frames) + "), got " + std::to_string(first));
+    throw RequestError(RequestError::Kind::invalid_argument, std::string(first_field) + ": must be in [0, " +
+                                                                 std::to_string(frames) + "), got " +
+                                                                 std::to_string(first));
   if (max_frames < 0)
     throw RequestError(RequestError::Kind::invalid_argument,
                        "max_frames: must be >= 0, got " + std::to_string(max_frames));
@@ -111,6 +112,45 @@ Range frame_range(int frames, int first, int max_frames, const Limits& limits) {
                        "render: " + std::to_string(end - first) + " frames is more than this server's limit of " +
                            std::to_string(limits.max_frames) + " per request (use first_frame and max_frames)");
   return {first, end};
+}
+
+// What to render and how to send it.
+struct FrameOrder {
+  v1::ImageEncoding encoding = v1::IMAGE_ENCODING_UNSPECIFIED;
+  bool mask = false, depth = false;
+  int first = 0, max_frames = 0;  // max_frames 0: to the end
+  const char* first_field = "first_frame";
+};
+
+// Renders the frames on the pool into the channel, then closes it with the outcome.
+std::shared_ptr<FrameChannel> start_rendering(WorkerPool& pool, std::shared_ptr<const solver::SolvedVolume> volume,
+                                              const scene::RenderDesc& desc, const FrameOrder& order,
+                                              std::size_t capacity, Counters& counters, const Limits& limits,
+                                              int threads) {
+  auto channel = std::make_shared<FrameChannel>(capacity);
+  pool.submit([channel, volume, desc, order, &counters, &limits, threads] {
+    grpc::Status status;
+    try {
+      const render::FrameMaker maker(*volume, desc, threads);
+      const Range range = frame_range(maker.frames(), order.first, order.max_frames, limits, order.first_field);
+      for (int i = range.first; i < range.end && !channel->stopped(); ++i) {
+        auto f = std::make_unique<v1::RenderedFrame>();
+        to_proto(maker.render(i), *volume, desc, order.encoding, order.mask, order.depth, maker.frames(), *f);
+        ++counters.frames_rendered;
+        if (!channel->push(std::move(f))) break;
+      }
+    } catch (const RequestError& e) {
+      status = grpc::Status(
+          e.kind() == RequestError::Kind::resource_exhausted ? grpc::RESOURCE_EXHAUSTED : grpc::INVALID_ARGUMENT,
+          e.what());
+    } catch (const std::invalid_argument& e) {
+      status = grpc::Status(grpc::INVALID_ARGUMENT, e.what());
+    } catch (const std::exception& e) {
+      status = grpc::Status(grpc::INTERNAL, e.what());
+    }
+    channel->close(status);
+  });
+  return channel;
 }
 
 }  // namespace
@@ -125,34 +165,9 @@ grpc::Status RenderService::RenderTrajectory(grpc::ServerContext* context, const
         const scene::RenderDesc desc = render_desc(*request, limits_);
         StreamSlot slot(counters_, limits_.max_streams);
         auto volume = store_.load(id);
-        auto channel = std::make_shared<FrameChannel>(2);
-        const v1::RenderTrajectoryRequest req = *request;
-        Counters& counters = counters_;
-        const Limits& limits = limits_;
-        const int threads = threads_;
-        pool_.submit([channel, volume, desc, req, &counters, &limits, threads] {
-          grpc::Status status;
-          try {
-            const render::FrameMaker maker(*volume, desc, threads);
-            const Range range = frame_range(maker.frames(), req.first_frame(), req.max_frames(), limits);
-            for (int i = range.first; i < range.end && !channel->stopped(); ++i) {
-              auto f = std::make_unique<v1::RenderedFrame>();
-              to_proto(maker.render(i), *volume, desc, req.encoding(), req.include_mask(), req.include_depth(),
-                       maker.frames(), *f);
-              ++counters.frames_rendered;
-              if (!channel->push(std::move(f))) break;
-            }
-          } catch (const RequestError& e) {
-            status = grpc::Status(e.kind() == RequestError::Kind::resource_exhausted ? grpc::RESOURCE_EXHAUSTED
-                                                                                      : grpc::INVALID_ARGUMENT,
-                                  e.what());
-          } catch (const std::invalid_argument& e) {
-            status = grpc::Status(grpc::INVALID_ARGUMENT, e.what());
-          } catch (const std::exception& e) {
-            status = grpc::Status(grpc::INTERNAL, e.what());
-          }
-          channel->close(status);
-        });
+        const FrameOrder order{request->encoding(), request->include_mask(), request->include_depth(),
+                               request->first_frame(), request->max_frames(), "first_frame"};
+        auto channel = start_rendering(pool_, volume, desc, order, 2, counters_, limits_, threads_);
         grpc::Status result;
         for (;;) {
           if (context->IsCancelled()) {
@@ -192,32 +207,9 @@ grpc::Status RenderService::RenderFrame(grpc::ServerContext* context, const v1::
     const scene::RenderDesc desc = render_desc(*request, limits_);
     StreamSlot slot(counters_, limits_.max_streams);
     auto volume = store_.load(id);
-    auto channel = std::make_shared<FrameChannel>(1);
-    const v1::RenderFrameRequest req = *request;
-    Counters& counters = counters_;
-    const Limits& limits = limits_;
-    const int threads = threads_;
-    pool_.submit([channel, volume, desc, req, &counters, &limits, threads] {
-      grpc::Status status;
-      try {
-        const render::FrameMaker maker(*volume, desc, threads);
-        const Range range = frame_range(maker.frames(), req.index(), 1, limits);
-        auto f = std::make_unique<v1::RenderedFrame>();
-        if (!channel->stopped()) {
-          to_proto(maker.render(range.first), *volume, desc, req.encoding(), req.include_mask(), req.include_depth(),
-                   maker.frames(), *f);
-          ++counters.frames_rendered;
-          channel->push(std::move(f));
-        }
-      } catch (const RequestError& e) {
-        status = grpc::Status(grpc::INVALID_ARGUMENT, std::string(e.what()));
-      } catch (const std::invalid_argument& e) {
-        status = grpc::Status(grpc::INVALID_ARGUMENT, e.what());
-      } catch (const std::exception& e) {
-        status = grpc::Status(grpc::INTERNAL, e.what());
-      }
-      channel->close(status);
-    });
+    const FrameOrder order{request->encoding(), request->include_mask(), request->include_depth(), request->index(),
+                           1, "index"};
+    auto channel = start_rendering(pool_, volume, desc, order, 1, counters_, limits_, threads_);
     grpc::Status result;
     for (;;) {
       if (context->IsCancelled()) {
