@@ -189,6 +189,9 @@ GroupRate overall_rate(const std::vector<EvaluatedSequence>& seqs) {
 std::vector<std::string> write_report(const std::vector<EvaluatedSequence>& seqs, const std::string& dir_name,
                                       const ReportOptions& options) {
   const fs::path dir(dir_name);
+  // A report replaces the last one in the same place: no stale sequences or frames.
+  fs::remove_all(dir / "sequences");
+  fs::remove_all(dir / "worst");
   fs::create_directories(dir / "sequences");
   fs::create_directories(dir / "plots");
   std::vector<std::string> written;

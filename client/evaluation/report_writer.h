@@ -34,7 +34,8 @@ std::vector<GroupRate> rates_by_water(const std::vector<EvaluatedSequence>& seqs
 std::vector<GroupRate> rates_by_altitude(const std::vector<EvaluatedSequence>& seqs);  // by increasing altitude
 GroupRate overall_rate(const std::vector<EvaluatedSequence>& seqs);
 
-// Writes the report into `dir` (created). Returns the files written, relative to `dir`.
+// Writes the report into `dir` (created; its sequences/ and worst/ folders
+// are replaced). Returns the files written, relative to `dir`.
 std::vector<std::string> write_report(const std::vector<EvaluatedSequence>& seqs, const std::string& dir,
                                       const ReportOptions& options = {});
 

@@ -25,23 +25,27 @@ bool sample(const WorkingImage& w, const cv::Point2d& p, double& value) {
 
 }  // namespace
 
-BandEvidence measure_band(const WorkingImage& w, const CableLine& line, double width, bool dark, double band_contrast) {
+BandEvidence measure_band(const WorkingImage& w, const CableCurve& curve, double width, bool dark,
+                          double band_contrast, double texture_scale) {
   BandEvidence e;
-  const auto span = line.clip(0.0, 0.0, w.level.cols, w.level.rows);
+  // The in-frame extent of the line; a bent centreline's samples beyond the frame are skipped below.
+  const auto span = curve.line.clip(0.0, 0.0, w.level.cols, w.level.rows);
   if (!span) return e;
   e.t0 = span->first;
   e.t1 = span->second;
-  const cv::Point2d n = line.normal();
   const double half = 0.5 * width;
   // Inside: the middle half of the band. Outside: two strips clear of the
   // edges' blur on each side.
   const double in_offsets[3] = {-0.25 * width, 0.0, 0.25 * width};
   const double out_near = half + std::max(2.0, 0.25 * width), out_far = half + std::max(3.0, 0.5 * width);
-  const double threshold = band_contrast * w.texture;
+  // The seabed's own variation at the band's scale (ripples as wide as a
+  // cable look like one, but come with a texture that size).
+  const double texture = w.texture(texture_scale * width);
+  const double threshold = band_contrast * texture;
   std::vector<double> contrasts;
   int counted = 0;
   for (double t = e.t0; t <= e.t1; t += 1.5) {
-    const cv::Point2d c = line.at(t);
+    const cv::Point2d c = curve.at(t), n = curve.normal(t);
     // The band must stand out all across: its least contrasting inside sample counts.
     double in_lo = 1e300, in_hi = -1e300, v = 0, left = 0, right = 0;
     bool ok = true;
@@ -68,7 +72,8 @@ BandEvidence measure_band(const WorkingImage& w, const CableLine& line, double w
   if (!contrasts.empty()) {
     const auto mid = contrasts.begin() + std::ptrdiff_t(contrasts.size() / 2);
     std::nth_element(contrasts.begin(), mid, contrasts.end());
-    e.contrast = *mid / w.texture;
+    e.weber = *mid;
+    e.contrast = *mid / texture;
   }
   return e;
 }
@@ -137,6 +142,83 @@ void refine_edges(const WorkingImage& w, CableHypothesis& h, double t0, double t
   h.width = (*hi - *lo) * kProfileStep;
 }
 
+// Least squares u = a + b t + c t^2 over the kept points.
+bool fit_quadratic(const std::vector<double>& t, const std::vector<double>& u, const std::vector<bool>& keep,
+                   double scale, cv::Vec3d& abc) {
+  cv::Matx33d m = cv::Matx33d::zeros();
+  cv::Vec3d r(0, 0, 0);
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!keep[i]) continue;
+    const double x = t[i] / scale;  // scaled for conditioning
+    const cv::Vec3d phi(1.0, x, x * x);
+    m += phi * phi.t();
+    r += phi * u[i];
+    ++n;
+  }
+  cv::Mat solution(3, 1, CV_64F, abc.val);  // writes into abc
+  if (n < 6 || !cv::solve(cv::Mat(m), cv::Mat(r), solution, cv::DECOMP_CHOLESKY)) return false;
+  abc[1] /= scale;
+  abc[2] /= scale * scale;
+  return true;
+}
+
+// Follows the band station by station (every 6 px: the centre between its
+// two edges, from a cross profile averaged over 4 px along it) and fits the
+// centreline offset a + b t + c t^2 to those centres, twice, dropping
+// stations off the fit. The tangent at t = 0 becomes the line; the bend is
+// limited to max_bend (CableCurve::bend).
+void fit_centreline(const WorkingImage& w, CableHypothesis& h, double t0, double t1, double max_bend) {
+  for (int pass = 0; pass < 2; ++pass) {
+    const CableCurve curve = h.curve();
+    const double reach = std::max(2.0, 0.25 * h.width);
+    const int half = int(std::ceil((0.5 * h.width + reach + 1.0) / kProfileStep));
+    const int e = int(std::lround(0.5 * h.width / kProfileStep)), r = int(std::lround(reach / kProfileStep));
+    const int near_sign = h.dark ? -1 : 1;
+    std::vector<double> ts, us, widths;
+    std::vector<double> profile(std::size_t(2 * half + 1)), one(profile.size());
+    for (double t = t0 + 3.0; t <= t1 - 3.0; t += 6.0) {
+      std::fill(profile.begin(), profile.end(), 0.0);
+      bool ok = true;
+      for (double sub : {-2.0, 0.0, 2.0}) {
+        const cv::Point2d c = curve.at(t + sub), n = curve.normal(t + sub);
+        for (int i = -half; i <= half && ok; ++i) ok = sample(w, c + (i * kProfileStep) * n, one[std::size_t(i + half)]);
+        for (std::size_t i = 0; ok && i < profile.size(); ++i) profile[i] += one[i];
+      }
+      if (!ok) continue;
+      const auto lo = steepest(profile, half, -e - r, -e + r, near_sign);
+      const auto hi = steepest(profile, half, e - r, e + r, -near_sign);
+      if (!lo || !hi) continue;
+      const double wk = (*hi - *lo) * kProfileStep;
+      if (wk < 0.6 * h.width || wk > 1.5 * h.width) continue;
+      ts.push_back(t);
+      us.push_back(h.bend * t * t + 0.5 * (*lo + *hi) * kProfileStep);  // offset from the line
+      widths.push_back(wk);
+    }
+    std::vector<bool> keep(ts.size(), true);
+    const double scale = std::max(1.0, 0.5 * (t1 - t0));
+    cv::Vec3d abc;
+    if (!fit_quadratic(ts, us, keep, scale, abc)) return;
+    std::vector<double> residual(ts.size());
+    for (std::size_t i = 0; i < ts.size(); ++i) residual[i] = std::abs(us[i] - (abc[0] + abc[1] * ts[i] + abc[2] * ts[i] * ts[i]));
+    std::vector<double> sorted = residual;
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+    const double cut = std::max(1.0, 3.0 * 1.4826 * sorted[sorted.size() / 2]);
+    for (std::size_t i = 0; i < ts.size(); ++i) keep[i] = residual[i] <= cut;
+    if (!fit_quadratic(ts, us, keep, scale, abc)) return;
+    // Rebase on the tangent at t = 0.
+    const cv::Point2d p0 = h.line.at(0.0) + abc[0] * h.line.normal();
+    const cv::Point2d dir = h.line.direction() + abc[1] * h.line.normal();
+    h.line = CableLine::through(p0, p0 + dir, h.line.origin);
+    h.bend = std::clamp(abc[2], -max_bend, max_bend);
+    std::vector<double> kept_widths;
+    for (std::size_t i = 0; i < ts.size(); ++i)
+      if (keep[i]) kept_widths.push_back(widths[i]);
+    std::nth_element(kept_widths.begin(), kept_widths.begin() + std::ptrdiff_t(kept_widths.size() / 2), kept_widths.end());
+    h.width = kept_widths[kept_widths.size() / 2];
+  }
+}
+
 }  // namespace
 
 std::vector<CableHypothesis> find_hypotheses(const std::vector<Segment>& segments, const WorkingImage& w,
@@ -146,10 +228,17 @@ std::vector<CableHypothesis> find_hypotheses(const std::vector<Segment>& segment
   const double cos_parallel = std::cos(p.parallel_deg * std::numbers::pi / 180.0);
   const bool want_dark = p.polarity != Polarity::bright, want_bright = p.polarity != Polarity::dark;
   std::vector<CableHypothesis> found;
+  // A bow of max_bend (of the width) over half the frame's width.
+  const double max_bend = 4.0 * p.max_bend / image_width;
   auto add = [&](CableHypothesis h, double t0, double t1) {
     refine_edges(w, h, t0, t1);
     if (h.width < min_width || h.width > max_width) return;
-    h.evidence = measure_band(w, h.line, h.width, h.dark, p.band_contrast);
+    h.evidence = measure_band(w, h.curve(), h.width, h.dark, p.band_contrast, p.texture_scale);
+    if (h.evidence.support < 0.5 * p.track_support) return;
+    // Worth following along its whole length.
+    fit_centreline(w, h, h.evidence.t0, h.evidence.t1, max_bend);
+    if (h.width < min_width || h.width > max_width) return;
+    h.evidence = measure_band(w, h.curve(), h.width, h.dark, p.band_contrast, p.texture_scale);
     if (h.evidence.support > 0) found.push_back(h);
   };
   auto along = [&](const CableLine& l, const Segment& s) {

@@ -16,21 +16,28 @@
 namespace murk::tracker {
 
 struct BandEvidence {
-  double support = 0.0;   // fraction of the line's in-frame samples where the band is seen
-  double contrast = 0.0;  // median Weber contrast of those samples, in units of the seabed's texture
+  double support = 0.0;   // fraction of the centreline's in-frame samples where the band is seen
+  double contrast = 0.0;  // median Weber contrast of those samples, in units of the seabed's texture at the band's scale
+  double weber = 0.0;     // ... the same, as a Weber contrast
   double t0 = 0.0, t1 = 0.0;  // the line's in-frame extent (CableLine::at)
 };
 
 struct CableHypothesis {
-  CableLine line;         // centreline, undistorted murk pixels
+  // The centreline's tangent where it passes the origin (CableLine::at(0)),
+  // undistorted murk pixels: what the track filter follows.
+  CableLine line;
+  double bend = 0.0;      // CableCurve::bend
   double width = 0.0;     // between the edges, pixels
   bool dark = true;       // darker than the seabed
   BandEvidence evidence;
+  CableCurve curve() const { return {line, bend}; }
   double score() const { return evidence.support * evidence.contrast; }
 };
 
-// Samples the band of `width` along `line` in the working image.
-BandEvidence measure_band(const WorkingImage& w, const CableLine& line, double width, bool dark, double band_contrast);
+// Samples the band of `width` along the centreline in the working image;
+// contrasts relative to the texture at texture_scale x width.
+BandEvidence measure_band(const WorkingImage& w, const CableCurve& centreline, double width, bool dark,
+                          double band_contrast, double texture_scale);
 
 // Every plausible band from pairs of segments, best score first, near-duplicates removed.
 std::vector<CableHypothesis> find_hypotheses(const std::vector<Segment>& segments, const WorkingImage& w,

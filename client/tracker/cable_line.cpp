@@ -48,6 +48,18 @@ std::vector<cv::Point2d> CableLine::sample(double t0, double t1, int n) const {
   return out;
 }
 
+cv::Point2d CableCurve::normal(double t) const {
+  const cv::Point2d tangent = line.direction() + 2.0 * bend * t * line.normal();
+  return cv::Point2d(tangent.y, -tangent.x) / cv::norm(tangent);  // turned -90 deg, as CableLine's normal
+}
+
+std::vector<cv::Point2d> CableCurve::sample(double t0, double t1, int n) const {
+  std::vector<cv::Point2d> out;
+  out.reserve(n);
+  for (int i = 0; i < n; ++i) out.push_back(at(t0 + (t1 - t0) * i / (n - 1)));
+  return out;
+}
+
 double line_angle_between(double theta_a, double theta_b) {
   double d = std::fmod(std::abs(theta_a - theta_b), std::numbers::pi);
   return std::min(d, std::numbers::pi - d);

@@ -32,6 +32,18 @@ struct CableLine {
   std::vector<cv::Point2d> sample(double t0, double t1, int n) const;
 };
 
+// A gently bent centreline: the line plus bend * t^2 along its normal (a
+// cable on the seabed snakes; seen from high up, a frame holds a bend).
+struct CableCurve {
+  CableLine line;
+  double bend = 0.0;  // 1 / pixels
+
+  cv::Point2d at(double t) const { return line.at(t) + bend * t * t * line.normal(); }
+  // The unit normal of the curve at t.
+  cv::Point2d normal(double t) const;
+  std::vector<cv::Point2d> sample(double t0, double t1, int n) const;
+};
+
 // The angle between two undirected lines' directions, in [0, pi/2].
 double line_angle_between(double theta_a, double theta_b);
 

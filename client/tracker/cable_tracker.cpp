@@ -13,6 +13,7 @@ CableTracker::CableTracker(const TrackerParams& p) : p_(p), preprocessor_(p.prep
 void CableTracker::reset() {
   filter_.reset();
   last_confidence_ = 0.0;
+  last_bend_ = 0.0;
 }
 
 cv::Mat CableTracker::region_of_interest(const CameraIntrinsics& k) const {
@@ -33,7 +34,8 @@ cv::Mat CableTracker::region_of_interest(const CameraIntrinsics& k) const {
   return roi;
 }
 
-std::vector<cv::Point2d> CableTracker::distorted_centreline(const CableLine& l, const CameraIntrinsics& k) {
+std::vector<cv::Point2d> CableTracker::distorted_centreline(const CableCurve& c, const CameraIntrinsics& k) {
+  const CableLine& l = c.line;
   if (!(bounds_for_ == k)) {
     std::vector<cv::Point2d> border;
     for (int i = 0; i <= 20; ++i) {
@@ -51,7 +53,7 @@ std::vector<cv::Point2d> CableTracker::distorted_centreline(const CableLine& l, 
   const auto span = l.clip(bounds_.x, bounds_.y, bounds_.x + bounds_.width, bounds_.y + bounds_.height);
   if (!span) return {};
   const int n = p_.track.polyline_points;
-  const auto dense = distort_pixels(k, l.sample(span->first, span->second, 8 * n));
+  const auto dense = distort_pixels(k, c.sample(span->first, span->second, 8 * n));
   int first = -1, last = -1;
   for (int i = 0; i < int(dense.size()); ++i) {
     const auto& p = dense[std::size_t(i)];
@@ -64,7 +66,7 @@ std::vector<cv::Point2d> CableTracker::distorted_centreline(const CableLine& l, 
   // n points evenly over the part inside the frame, distorted.
   const double t0 = span->first + (span->second - span->first) * first / (8.0 * n - 1);
   const double t1 = span->first + (span->second - span->first) * last / (8.0 * n - 1);
-  return distort_pixels(k, l.sample(t0, t1, n));
+  return distort_pixels(k, c.sample(t0, t1, n));
 }
 
 Detection CableTracker::process(const cv::Mat& image, const CameraIntrinsics& k, double t) {
@@ -77,10 +79,13 @@ Detection CableTracker::process(const cv::Mat& image, const CameraIntrinsics& k,
   auto search = [&](const cv::Mat& area) {
     return find_hypotheses(segments_.find(w, area), w, origin, p_.cable);
   };
+  auto stands_out = [&](const CableHypothesis& h) {
+    return h.evidence.contrast >= p_.cable.min_contrast || (p_.cable.min_weber > 0 && h.evidence.weber >= p_.cable.min_weber);
+  };
   std::optional<CableHypothesis> measured;
   if (filter_) {
     for (const auto& h : search(roi)) {
-      if (h.evidence.support < p_.cable.track_support) continue;
+      if (h.evidence.support < p_.cable.track_support || !stands_out(h)) continue;
       if (filter_->distance2(h.line) > p_.track.gate) continue;
       measured = h;  // best score first
       break;
@@ -89,7 +94,7 @@ Detection CableTracker::process(const cv::Mat& image, const CameraIntrinsics& k,
   }
   if (!filter_) {
     for (const auto& h : search(cv::Mat())) {
-      if (h.evidence.support < p_.cable.acquire_support || h.evidence.contrast < p_.cable.acquire_contrast) continue;
+      if (h.evidence.support < p_.cable.acquire_support || !stands_out(h)) continue;
       measured = h;
       break;
     }
@@ -105,14 +110,15 @@ Detection CableTracker::process(const cv::Mat& image, const CameraIntrinsics& k,
     d.width_px = measured->width;
     d.support = measured->evidence.support;
     d.contrast = measured->evidence.contrast;
-    d.confidence = d.support * (1.0 - std::exp(-d.contrast / p_.cable.acquire_contrast));
+    d.confidence = d.support * (1.0 - std::exp(-d.contrast / p_.cable.min_contrast));
     last_confidence_ = d.confidence;
+    last_bend_ = measured->bend;
   } else {
     d.held = true;
     d.confidence = last_confidence_ * std::exp(-(t - last_measured_t_) / std::max(p_.track.max_coast_s, 1e-6));
   }
-  d.line = filter_->line();
-  d.centreline = distorted_centreline(d.line, k);
+  d.curve = CableCurve{filter_->line(), last_bend_};
+  d.centreline = distorted_centreline(d.curve, k);
   return d;
 }
 

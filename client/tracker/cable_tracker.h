@@ -24,7 +24,7 @@ struct Detection {
   // In DISTORTED murk pixel coordinates of the original frame (as the ground
   // truth states its centreline); empty without a centreline.
   std::vector<cv::Point2d> centreline;
-  CableLine line;              // the same centreline, undistorted pixels
+  CableCurve curve;            // the same centreline, undistorted pixels (its line: the filtered track)
   double width_px = 0.0;       // band width, undistorted pixels (0 when held)
   double confidence = 0.0;     // in [0, 1]
   double support = 0.0, contrast = 0.0;  // the measurement's evidence (cable_hypothesis.h)
@@ -43,7 +43,7 @@ class CableTracker {
 
  private:
   cv::Mat region_of_interest(const CameraIntrinsics& k) const;
-  std::vector<cv::Point2d> distorted_centreline(const CableLine& l, const CameraIntrinsics& k);
+  std::vector<cv::Point2d> distorted_centreline(const CableCurve& c, const CameraIntrinsics& k);
 
   TrackerParams p_;
   Preprocessor preprocessor_;
@@ -51,6 +51,7 @@ class CableTracker {
   std::optional<TrackFilter> filter_;
   double last_measured_t_ = 0.0;
   double last_confidence_ = 0.0;
+  double last_bend_ = 0.0;
   // The undistorted bounding box of the frame's border, for the intrinsics in use.
   CameraIntrinsics bounds_for_;
   cv::Rect2d bounds_;

@@ -8,7 +8,6 @@ preprocess:
   clahe_clip: 2.5         # CLAHE clip limit (0: no equalisation)
   clahe_tiles: 6          # tiles across the width
   blur_sigma: 0.004       # Gaussian blur of the frame
-  texture_scale: 0.1      # the seabed's texture is measured around its local mean (a blur of this width)
 segments:
   lsd_scale: 0.8          # the line segment detector works on the frame scaled by this
   min_length: 0.08        # shortest segment (after merging fragments)
@@ -20,12 +19,15 @@ cable:
   min_width: 0.01         # band between the two edges
   max_width: 0.2
   parallel_deg: 6         # largest angle between the two edges
+  max_bend: 0.1           # the centreline may bow this far over half the frame (0: straight lines)
   pair_overlap: 0.25      # the edges overlap by this much of the shorter one
   polarity: either        # dark | bright | either
-  band_contrast: 1.0      # band's Weber contrast with both sides, in units of the seabed's texture
-  acquire_support: 0.5    # supported fraction of the line to start a track
-  acquire_contrast: 2.2   # and its median contrast, in units of the texture
-  track_support: 0.3      # supported fraction to update a running track
+  band_contrast: 0.5      # a point supports the band when its Weber contrast with both sides exceeds this x the texture
+  texture_scale: 2.0      # the texture (10-90 % spread of the seabed's relative brightness) at this x the band's width
+  min_contrast: 1.0       # a cable's median contrast over its supporting points, in texture units,
+  min_weber: 0.3          # or its median Weber contrast (sand ripples shade 0.1-0.26; 0: off)
+  acquire_support: 0.5    # supported fraction of the centreline to start a track
+  track_support: 0.3      # and to update a running one (partly hidden cables)
 track:
   offset_noise: 0.006     # measurement standard deviation of the offset
   angle_noise_deg: 1.5

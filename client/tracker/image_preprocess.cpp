@@ -60,6 +60,19 @@ float quantile(std::vector<float>& v, double q) {
 
 }  // namespace
 
+double WorkingImage::texture(double scale) const {
+  if (textures.empty()) return 1.0;
+  if (scale <= textures.front().first) return textures.front().second;
+  for (std::size_t i = 1; i < textures.size(); ++i) {
+    if (scale > textures[i].first) continue;
+    const auto [s0, t0] = textures[i - 1];
+    const auto [s1, t1] = textures[i];
+    const double f = std::log(scale / s0) / std::log(s1 / s0);
+    return t0 * std::pow(t1 / t0, f);
+  }
+  return textures.back().second;
+}
+
 WorkingImage Preprocessor::run(const cv::Mat& image, const CameraIntrinsics& k) {
   WorkingImage w;
   const cv::Mat channel = undistorter_.apply(select_channel(image, p_.channel), k);
@@ -78,14 +91,27 @@ WorkingImage Preprocessor::run(const cv::Mat& image, const CameraIntrinsics& k) 
     cv::Ptr<cv::CLAHE> clahe = cv::createCLAHE(p_.clahe_clip, {p_.clahe_tiles, tiles_y});
     clahe->apply(w.gray, w.gray);
   }
-  // The seabed's relative texture around its local mean brightness.
-  cv::Mat local, relative;
-  cv::GaussianBlur(w.level, local, {0, 0}, std::max(1.0, p_.texture_scale * k.width));
-  cv::divide(w.level, cv::max(local, 1e-6), relative);
-  std::vector<float> r = masked_values(relative, w.valid);
-  const double median = quantile(r, 0.5);
-  for (auto& x : r) x = float(std::abs(double(x) - median));
-  w.texture = std::max(1e-3, 1.4826 * double(quantile(r, 0.5)));
+  // The seabed's relative texture around its local mean brightness, at
+  // scales from 2 px to a quarter of the width: the median over 4 x 3 tiles
+  // of each tile's 10-90 % spread, so that a few tiles of uneven light
+  // (the edge of a lamp's cone, a hot spot) do not count as texture.
+  constexpr int tiles_x = 4, tiles_y = 3;
+  for (double scale = 2.0; scale <= std::max(2.0, 0.25 * k.width); scale *= 2.0) {
+    cv::Mat local, relative;
+    cv::GaussianBlur(w.level, local, {0, 0}, scale);
+    cv::divide(w.level, cv::max(local, 1e-6), relative);
+    std::vector<float> per_tile;
+    for (int ty = 0; ty < tiles_y; ++ty)
+      for (int tx = 0; tx < tiles_x; ++tx) {
+        const cv::Rect tile(tx * k.width / tiles_x, ty * k.height / tiles_y, k.width / tiles_x, k.height / tiles_y);
+        std::vector<float> r = masked_values(relative(tile), w.valid(tile));
+        if (r.size() < std::size_t(tile.area()) / 4) continue;  // mostly outside the undistorted frame
+        const double q10 = quantile(r, 0.1), q90 = quantile(r, 0.9);
+        per_tile.push_back(float(q90 - q10));
+      }
+    if (per_tile.empty()) continue;
+    w.textures.emplace_back(scale, std::max(1e-4, double(quantile(per_tile, 0.5))));
+  }
   return w;
 }
 

@@ -7,6 +7,8 @@
 // and vignetting cancel, and compared with the seabed's own texture.
 
 #include <opencv2/core.hpp>
+#include <utility>
+#include <vector>
 
 #include "murk/client/tracker/camera_intrinsics.h"
 #include "murk/client/tracker/tracker_params.h"
@@ -21,9 +23,14 @@ struct WorkingImage {
   cv::Mat gray;         // CV_8U: stretched, equalised (CLAHE) and blurred; edges are found in it
   cv::Mat level;        // CV_32F: the blurred channel, linear; bands are measured in it
   cv::Mat valid;        // CV_8U, 255 where the undistorted frame has data
-  // Robust standard deviation (1.4826 MAD) of the relative texture,
-  // level / local mean - 1, over `valid`: how much the seabed itself varies.
-  double texture = 0.01;
+  // How much the seabed itself varies, by scale: the 10-90 % spread of
+  // level / local mean - 1 (the median over tiles of the frame), the local
+  // mean a Gaussian blur of each scale (pixels, doubling). Small scales
+  // leave out the lamps' falloff, large ones take in ripples of any length.
+  // A spread, not a standard deviation: ripple shading is far from Gaussian.
+  std::vector<std::pair<double, double>> textures;
+  // The texture at `scale` pixels, interpolated in log scale, clamped to the ends.
+  double texture(double scale) const;
 };
 
 class Preprocessor {

@@ -28,7 +28,6 @@ void preprocess(MapReader& top, PreprocessParams& p) {
   read_range(m, "clahe_clip", p.clahe_clip, 0.0, 100.0, false);
   read_count(m, "clahe_tiles", p.clahe_tiles, 1, 64);
   read_range(m, "blur_sigma", p.blur_sigma, 0.0, 0.1, false);
-  read_range(m, "texture_scale", p.texture_scale, 0.0, 1.0, true);
   m.finish();
 }
 
@@ -50,12 +49,15 @@ void cable(MapReader& top, CableParams& p) {
   if (p.max_width <= p.min_width)
     m.diag().error(m.path("max_width"), "must exceed min_width (" + scene::format_number(p.min_width) + ")");
   read_range(m, "parallel_deg", p.parallel_deg, 0.0, 45.0, true);
+  read_range(m, "max_bend", p.max_bend, 0.0, 0.5, false);
   read_range(m, "pair_overlap", p.pair_overlap, 0.0, 1.0, false);
   if (auto v = m.choice("polarity", {"dark", "bright", "either"}))
     p.polarity = *v == "dark" ? Polarity::dark : *v == "bright" ? Polarity::bright : Polarity::either;
   read_range(m, "band_contrast", p.band_contrast, 0.0, 100.0, true);
+  read_range(m, "texture_scale", p.texture_scale, 0.0, 100.0, true);
   read_range(m, "acquire_support", p.acquire_support, 0.0, 1.0, true);
-  read_range(m, "acquire_contrast", p.acquire_contrast, 0.0, 100.0, false);
+  read_range(m, "min_contrast", p.min_contrast, 0.0, 100.0, false);
+  read_range(m, "min_weber", p.min_weber, 0.0, 10.0, false);
   read_range(m, "track_support", p.track_support, 0.0, 1.0, true);
   m.finish();
 }

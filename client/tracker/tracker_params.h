@@ -15,7 +15,6 @@ struct PreprocessParams {
   double clahe_clip = 2.5;           // CLAHE clip limit
   int clahe_tiles = 6;               // tiles across the width (and as many as fit down)
   double blur_sigma = 0.004;         // Gaussian blur of the frame, of width
-  double texture_scale = 0.1;        // the local mean the seabed texture is measured against: blur of width
 };
 
 struct SegmentParams {
@@ -30,15 +29,25 @@ struct SegmentParams {
 struct CableParams {
   double min_width = 0.01, max_width = 0.2;  // band width between the two edges, of width
   double parallel_deg = 6.0;                 // the two edges' largest angle
+  double max_bend = 0.1;                     // the centreline may bow this far over half the frame, of width (0: straight)
   double pair_overlap = 0.25;                // the edges overlap by this much of the shorter one
   Polarity polarity = Polarity::either;      // dark or bright band
   // A point along a candidate supports it when the band's Weber contrast
-  // with both sides exceeds band_contrast times the seabed's texture
-  // (WorkingImage::texture).
-  double band_contrast = 1.0;
-  double acquire_support = 0.5;   // supported fraction of the line to start a track
-  double acquire_contrast = 2.2;  // ... and its median contrast, in units of the texture
-  double track_support = 0.3;     // supported fraction to update a running track
+  // with both sides exceeds band_contrast times the seabed's texture at
+  // texture_scale times the band's width (WorkingImage::texture: the 10-90 %
+  // spread of the seabed's relative brightness).
+  double band_contrast = 0.5;
+  double texture_scale = 2.0;
+  // A cable stands out: its median contrast over the supporting points
+  // reaches min_contrast (texture units), or its median Weber contrast
+  // reaches min_weber, whatever the texture (where uneven lamp light
+  // inflates it): murk's rippled sand shades bands of at most 0.12, ripples
+  // of +-15 % reach 0.26, a dark cable on sand in clear water 0.3-0.8.
+  // 0 turns the second test off.
+  double min_contrast = 1.0;
+  double min_weber = 0.3;
+  double acquire_support = 0.5;   // supported fraction of the centreline to start a track
+  double track_support = 0.3;     // ... and to update a running one (partly hidden cables)
 };
 
 struct TrackParams {

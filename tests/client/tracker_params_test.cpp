@@ -23,7 +23,7 @@ TEST(TrackerParams, DefaultFileStatesTheBuiltInDefaults) {
   EXPECT_EQ(f.preprocess.clahe_clip, d.preprocess.clahe_clip);
   EXPECT_EQ(f.preprocess.clahe_tiles, d.preprocess.clahe_tiles);
   EXPECT_EQ(f.preprocess.blur_sigma, d.preprocess.blur_sigma);
-  EXPECT_EQ(f.preprocess.texture_scale, d.preprocess.texture_scale);
+  EXPECT_EQ(f.cable.texture_scale, d.cable.texture_scale);
   EXPECT_EQ(f.segments.lsd_scale, d.segments.lsd_scale);
   EXPECT_EQ(f.segments.min_length, d.segments.min_length);
   EXPECT_EQ(f.segments.max_segments, d.segments.max_segments);
@@ -33,11 +33,13 @@ TEST(TrackerParams, DefaultFileStatesTheBuiltInDefaults) {
   EXPECT_EQ(f.cable.min_width, d.cable.min_width);
   EXPECT_EQ(f.cable.max_width, d.cable.max_width);
   EXPECT_EQ(f.cable.parallel_deg, d.cable.parallel_deg);
+  EXPECT_EQ(f.cable.max_bend, d.cable.max_bend);
   EXPECT_EQ(f.cable.pair_overlap, d.cable.pair_overlap);
   EXPECT_EQ(f.cable.polarity, d.cable.polarity);
   EXPECT_EQ(f.cable.band_contrast, d.cable.band_contrast);
   EXPECT_EQ(f.cable.acquire_support, d.cable.acquire_support);
-  EXPECT_EQ(f.cable.acquire_contrast, d.cable.acquire_contrast);
+  EXPECT_EQ(f.cable.min_contrast, d.cable.min_contrast);
+  EXPECT_EQ(f.cable.min_weber, d.cable.min_weber);
   EXPECT_EQ(f.cable.track_support, d.cable.track_support);
   EXPECT_EQ(f.track.offset_noise, d.track.offset_noise);
   EXPECT_EQ(f.track.angle_noise_deg, d.track.angle_noise_deg);
