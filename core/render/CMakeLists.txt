@@ -2,7 +2,8 @@ add_library(murk_render
   camera.cpp
   trajectory.cpp
   renderer.cpp
-  frame_maker.cpp)
+  frame_maker.cpp
+  peak_blur.cpp)
 add_library(murk::render ALIAS murk_render)
 target_include_directories(murk_render PUBLIC ${MURK_INCLUDE_ROOT})
 target_link_libraries(murk_render PUBLIC murk::solver murk::scene murk::spectral Eigen3::Eigen PRIVATE murk::warnings)

@@ -1,5 +1,6 @@
 #include "murk/core/render/frame_maker.h"
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -65,39 +66,75 @@ std::vector<Pose> frame_poses(const scene::SceneDesc& s, const scene::Trajectory
 
 namespace {
 
-double gaussian(scene::SplitMix64& rng) {
-  const double u1 = std::max(rng.uniform(), 1e-300), u2 = rng.uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Two independent standard normal numbers (Box-Muller) from one 64-bit draw.
+std::pair<float, float> gaussians(scene::SplitMix64& rng) {
+  const std::uint64_t bits = rng.next();
+  const float u1 = (static_cast<float>(bits >> 40) + 0.5f) * 0x1.0p-24f;
+  const float u2 = static_cast<float>((bits >> 16) & 0xffffff) * 0x1.0p-24f;
+  const float r = std::sqrt(-2.0f * std::log(u1));
+  const float a = 2.0f * std::numbers::pi_v<float> * u2;
+  return {r * std::cos(a), r * std::sin(a)};
 }
 
-double poisson(scene::SplitMix64& rng, double mean) {
-  if (mean > 30.0) return std::max(0.0, std::round(mean + std::sqrt(mean) * gaussian(rng)));
-  // Knuth's method for small means.
-  const double l = std::exp(-mean);
+// Poisson by Knuth's method, for small means.
+float poisson(scene::SplitMix64& rng, float mean) {
+  const double l = std::exp(-double(mean));
   double k = 0.0, p = 1.0;
   do {
     k += 1.0;
     p *= rng.uniform();
   } while (p > l);
-  return k - 1.0;
+  return static_cast<float>(k - 1.0);
 }
 
 }  // namespace
 
-void add_sensor_noise(DevelopedFrame& f, double full_well, double read_noise, std::uint64_t seed) {
+scene::VehicleDesc vehicle_at(const Pose& pose) {
+  scene::VehicleDesc vehicle;
+  vehicle.position = pose.position;
+  const Eigen::Vector3d ypr = pose.world_from_vehicle.toRotationMatrix().eulerAngles(2, 1, 0) * (180.0 / std::numbers::pi);
+  vehicle.yaw_deg = ypr[0];
+  vehicle.pitch_deg = ypr[1];
+  vehicle.roll_deg = ypr[2];
+  return vehicle;
+}
+
+void add_sensor_noise(DevelopedFrame& f, double full_well, double read_noise, std::uint64_t seed, int threads) {
   if (full_well <= 0.0) return;
-  scene::SplitMix64 rng(seed);
-  for (float& v : f.linear) {
-    const double electrons = poisson(rng, std::clamp(double(v), 0.0, 1.0) * full_well) + read_noise * gaussian(rng);
-    v = static_cast<float>(std::clamp(electrons, 0.0, full_well) / full_well);
-  }
+  const auto well = static_cast<float>(full_well), read = static_cast<float>(read_noise);
+  const std::size_t row = std::size_t(f.width) * f.channels;
+  // One random stream per row, so the noise does not depend on the threads.
+  parallel_rows(f.height, threads, [&](int y, int) {
+    scene::SplitMix64 rng(seed ^ (0x9e3779b97f4a7c15ULL * (std::uint64_t(y) + 1)));
+    float* v = f.linear.data() + std::size_t(y) * row;
+    for (std::size_t i = 0; i < row; i += 2) {
+      const auto [z1, z2] = gaussians(rng);
+      const float z[2] = {z1, z2};
+      for (std::size_t j = i; j < std::min(i + 2, row); ++j) {
+        const float mean = std::clamp(v[j], 0.0f, 1.0f) * well;
+        // Shot noise: Poisson; above 30 electrons its normal limit, which adds
+        // to the read noise's in quadrature.
+        const float e = mean > 30.0f ? mean + std::sqrt(mean + read * read) * z[j - i]
+                                     : poisson(rng, mean) + read * z[j - i];
+        v[j] = std::clamp(e, 0.0f, well) / well;
+      }
+    }
+  });
 }
 
 FrameMaker::FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDesc& desc, int threads)
-    : volume_(volume), desc_(desc), field_(volume), threads_(threads) {
+    : volume_(volume),
+      desc_(desc),
+      field_(volume),
+      camera_(camera_of(desc.camera, volume.scene.domain.water_index)),
+      rays_(camera_),
+      mount_(mount_of(desc.camera)),
+      trajectory_(trajectory_of(volume.scene, desc.trajectory)),
+      threads_(threads) {
   const auto& c = desc.camera;
-  camera_ = camera_of(c, volume.scene.domain.water_index);
-  mount_ = mount_of(c);
   const auto& wl = volume.scene.wavelengths;
   sensor_ = c.sensor == "mono_machine_vision" ? spectral::mono_machine_vision_sensor(wl) : spectral::cie_srgb_sensor(wl);
   exposure_.exposure_s = c.exposure_s;
@@ -109,27 +146,63 @@ FrameMaker::FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDe
         break;
       }
   poses_ = frame_poses(volume.scene, desc.trajectory);
+  if (c.peak_blur) {
+    // The camera's scale in the water: the angle between the central pixels' rays.
+    const int w = rays_.width, h = rays_.height;
+    const Eigen::Vector3f a = rays_.direction[std::size_t(h / 2) * w + w / 2];
+    const Eigen::Vector3f b = rays_.direction[std::size_t(h / 2) * w + std::min(w / 2 + 1, w - 1)];
+    const double angle = std::acos(std::clamp(double(a.dot(b)), -1.0, 1.0));
+    if (angle > 0.0) blur_.emplace(volume, 1.0 / angle);
+  }
+}
+
+BandFrame FrameMaker::bands_at(const Pose& pose, RenderTimes* times) const {
+  // Vehicle lamps move with the camera, and so does their light in the water.
+  const solver::LightField field = field_.moved(vehicle_at(pose));
+  RenderOptions options;
+  options.threads = threads_;
+  options.peak_blur = blur_ ? &*blur_ : nullptr;
+  return render_bands(field, pose, rays_, mount_, options, times);
 }
 
 Frame FrameMaker::render(int index) const {
   Frame f;
   const Pose& pose = poses_.at(static_cast<std::size_t>(index));
-  // Vehicle lamps move with the camera: direct light per frame.
-  scene::VehicleDesc vehicle;
-  vehicle.position = pose.position;
-  const Eigen::Vector3d ypr = pose.world_from_vehicle.toRotationMatrix().eulerAngles(2, 1, 0) * (180.0 / std::numbers::pi);
-  vehicle.yaw_deg = ypr[0];
-  vehicle.pitch_deg = ypr[1];
-  vehicle.roll_deg = ypr[2];
-  field_.set_vehicle(vehicle);
-  f.bands = render_bands(field_, pose, camera_, mount_, threads_);
-  f.image = develop(f.bands, camera_, sensor_, exposure_);
+  const int samples = desc_.camera.motion_blur_samples;
+  if (samples < 2) {
+    f.bands = bands_at(pose, &f.times.render);
+  } else {
+    // Motion blur: the mean of frames at poses spread evenly over the
+    // exposure, centred on the frame's time; depth and objects from the
+    // sample nearest that time (the frame's own pose when samples is odd).
+    for (int s = 0; s < samples; ++s) {
+      const double dt = ((s + 0.5) / samples - 0.5) * desc_.camera.exposure_s;
+      BandFrame b = bands_at(trajectory_.at(pose.t + dt), &f.times.render);
+      if (s == 0) {
+        f.bands = std::move(b);
+        continue;
+      }
+      for (std::size_t i = 0; i < b.radiance.size(); ++i) f.bands.radiance[i] += b.radiance[i];
+      if (s == samples / 2) {
+        f.bands.depth = std::move(b.depth);
+        f.bands.object = std::move(b.object);
+      }
+    }
+    const float mean = 1.0f / static_cast<float>(samples);
+    for (float& v : f.bands.radiance) v *= mean;
+  }
+  auto t0 = Clock::now();
+  f.image = develop(f.bands, rays_, sensor_, exposure_);
   if (desc_.camera.auto_exposure) {
     const auto g = static_cast<float>(auto_exposure_gain(f.image));
     for (float& v : f.image.linear) v *= g;
   }
+  f.times.develop = since(t0);
+  t0 = Clock::now();
   add_sensor_noise(f.image, desc_.camera.full_well_e, desc_.camera.read_noise_e,
-                   std::uint64_t(desc_.camera.seed) * 1000003ULL + std::uint64_t(index));
+                   std::uint64_t(desc_.camera.seed) * 1000003ULL + std::uint64_t(index), threads_);
+  f.times.noise = since(t0);
+  t0 = Clock::now();
 
   GroundTruth& t = f.truth;
   t.index = index;
@@ -148,7 +221,10 @@ Frame FrameMaker::render(int index) const {
       cable_object = static_cast<int>(o);
       break;
     }
-  if (cable_object < 0) return f;
+  if (cable_object < 0) {
+    f.times.truth = since(t0);
+    return f;
+  }
   for (std::size_t px = 0; px < t.cable_mask.size(); ++px) t.cable_mask[px] = f.bands.object[px] == cable_object;
   // The centreline: its points in order, kept where the pixel they land on sees the cable.
   const auto& cable = std::get<scene::CableDesc>(volume_.scene.objects[std::size_t(cable_object)].shape);
@@ -176,6 +252,7 @@ Frame FrameMaker::render(int index) const {
   }
   close_run();
   t.cable_visible = !t.centreline.empty();
+  f.times.truth = since(t0);
   return f;
 }
 

@@ -5,6 +5,7 @@
 // noise), and the truth a tracker is scored against.
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <vector>
 
 #include "murk/core/render/camera.h"
@@ -29,10 +30,17 @@ struct GroundTruth {
   std::vector<float> depth;              // m along the ray; infinity where none
 };
 
+// Where a frame's time went, thread seconds.
+struct FrameTimes {
+  RenderTimes render;
+  double develop = 0.0, noise = 0.0, truth = 0.0;
+};
+
 struct Frame {
   BandFrame bands;
   DevelopedFrame image;  // linear, exposed, in [0, 1] where not saturated
   GroundTruth truth;
+  FrameTimes times;
 };
 
 // What a render file describes, as FrameMaker builds it (the Monte Carlo
@@ -51,22 +59,34 @@ class FrameMaker {
 
   int frames() const { return static_cast<int>(poses_.size()); }
   const Camera& camera() const { return camera_; }
+  const Pose& pose(int index) const { return poses_.at(static_cast<std::size_t>(index)); }
+  // Safe to call from several threads at once.
   Frame render(int index) const;
 
  private:
+  BandFrame bands_at(const Pose& pose, RenderTimes* times) const;
+
   const solver::SolvedVolume& volume_;
   scene::RenderDesc desc_;
-  mutable solver::LightField field_;  // frames render one at a time; each moves its vehicle
+  solver::LightField field_;  // at the scene's vehicle pose; each frame moves a copy
   Camera camera_;
+  PixelRays rays_;
   CameraMount mount_;
   spectral::SensorResponse sensor_;
   spectral::Exposure exposure_;
+  Trajectory trajectory_;
   std::vector<Pose> poses_;
+  std::optional<PeakBlur> blur_;  // unless the render file turns it off
   int threads_;
 };
 
+// The vehicle description of a pose (for LightField::moved).
+scene::VehicleDesc vehicle_at(const Pose& pose);
+
 // Adds seeded photon shot noise and read noise to values in [0, 1] of a sensor
-// with this full well (electrons); values are clipped at the full well.
-void add_sensor_noise(DevelopedFrame& frame, double full_well_e, double read_noise_e, std::uint64_t seed);
+// with this full well (electrons); values are clipped at the full well. The
+// result does not depend on the number of threads (0: all cores).
+void add_sensor_noise(DevelopedFrame& frame, double full_well_e, double read_noise_e, std::uint64_t seed,
+                      int threads = 0);
 
 }  // namespace murk::render

@@ -2,13 +2,47 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <thread>
 
 namespace murk::render {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Pixels whose ray length differs from a lattice point's by more than this
+// fraction do not take that point's in-scattered light.
+constexpr double kDepthTolerance = 0.1;
+
+// The lattice step: a power of two with about 80 points across, or as asked.
+int lattice_step(const RenderOptions& o, int width) {
+  if (o.lattice > 0) return o.lattice;
+  int step = 1;
+  while (step * 2 <= width / 80) step *= 2;
+  return step;
+}
+
+// Lattice points along one axis: 0, s, 2s, ... and the last pixel.
+struct LatticeAxis {
+  int step = 1, n = 1, pixels = 1;
+  LatticeAxis(int pixel_count, int s) : step(s), pixels(pixel_count) { n = (pixel_count - 1 + s - 1) / s + 1; }
+  int pixel(int i) const { return std::min(i * step, pixels - 1); }
+  // The cell holding pixel p and the weight of its upper end.
+  void cell(int p, int& i, float& f) const {
+    if (n < 2) {
+      i = 0;
+      f = 0.0f;
+      return;
+    }
+    i = std::min(p / step, n - 2);
+    const int p0 = pixel(i), p1 = pixel(i + 1);
+    f = p1 > p0 ? float(p - p0) / float(p1 - p0) : 0.0f;
+  }
+};
+}  // namespace
 
 Eigen::Matrix3d vehicle_from_camera(const CameraMount& mount) {
   // Camera z (forward) -> vehicle x, camera x (right) -> vehicle -y, camera y (down) -> vehicle -z.
@@ -21,62 +55,222 @@ Eigen::Matrix3d vehicle_from_camera(const CameraMount& mount) {
   return tilt * base;
 }
 
-BandFrame render_bands(const solver::LightField& field, const Pose& pose, const Camera& camera,
-                       const CameraMount& mount, int threads) {
-  const Intrinsics& k = camera.intrinsics();
+int thread_count(int threads) {
+  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+PixelRays::PixelRays(const Camera& camera) : width(camera.intrinsics().width), height(camera.intrinsics().height) {
+  direction.resize(std::size_t(width) * height);
+  vignetting.resize(direction.size());
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const std::size_t px = std::size_t(y) * width + x;
+      direction[px] = camera.ray(x + 0.5, y + 0.5).cast<float>();
+      vignetting[px] = static_cast<float>(camera.vignetting(x + 0.5, y + 0.5));
+    }
+}
+
+RenderTimes& RenderTimes::operator+=(const RenderTimes& o) {
+  surfaces += o.surfaces;
+  march += o.march;
+  veil += o.veil;
+  interpolation += o.interpolation;
+  blur += o.blur;
+  return *this;
+}
+
+BandFrame render_bands(const solver::LightField& field, const Pose& pose, const PixelRays& rays,
+                       const CameraMount& mount, const RenderOptions& options, RenderTimes* times) {
+  const int w = rays.width, h = rays.height, nb = field.bands(), st = field.band_stride();
+  const std::size_t pixels = std::size_t(w) * h;
   BandFrame f;
-  f.width = k.width;
-  f.height = k.height;
-  f.bands = field.bands();
-  f.radiance.assign(std::size_t(f.width) * f.height * f.bands, 0.0f);
-  f.depth.assign(std::size_t(f.width) * f.height, std::numeric_limits<float>::infinity());
-  f.object.assign(std::size_t(f.width) * f.height, -1);
+  f.width = w;
+  f.height = h;
+  f.bands = nb;
+  f.radiance.resize(pixels * nb);  // every value is written below
+  f.depth.assign(pixels, std::numeric_limits<float>::infinity());
+  f.object.assign(pixels, -1);
   const Eigen::Matrix3d world_from_vehicle = pose.world_from_vehicle.toRotationMatrix();
   const Eigen::Matrix3d world_from_camera = world_from_vehicle * vehicle_from_camera(mount);
   const Eigen::Vector3d origin = pose.position + world_from_vehicle * mount.offset;
-  std::atomic<int> next_row{0};
-  auto worker = [&] {
-    for (int y; (y = next_row.fetch_add(1)) < f.height;)
-      for (int x = 0; x < f.width; ++x) {
-        const Eigen::Vector3d dir = world_from_camera * camera.ray(x + 0.5, y + 0.5);
-        solver::SurfaceHit hit;
-        const auto l = field.radiance(origin, dir, &hit);
-        const std::size_t px = std::size_t(y) * f.width + x;
-        for (int b = 0; b < f.bands; ++b) f.radiance[px * f.bands + b] = static_cast<float>(l[b]);
-        f.depth[px] = static_cast<float>(hit.distance);
-        f.object[px] = hit.object;
-      }
+  auto ray = [&](std::size_t px) -> Eigen::Vector3d {
+    return (world_from_camera * rays.direction[px].cast<double>()).normalized();
   };
-  const int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  const int workers = thread_count(options.threads);
+  std::vector<RenderTimes> spent(static_cast<std::size_t>(workers));
+
+  // Surfaces, per pixel: what each ray ends on, lit and attenuated. With the
+  // peak blur, what arrives unscattered (e^{-c D}) stays sharp and what
+  // scattered in the peak (e^{-K' D} - e^{-c D}) is blurred below.
+  const PeakBlur* blur = options.peak_blur;
+  std::vector<float> length(pixels), peak(blur ? pixels * st : 0);
+  parallel_rows(h, workers, [&](int y, int worker) {
+    const auto t0 = Clock::now();
+    std::vector<float> trans(static_cast<std::size_t>(st)), sharp(trans), end(trans);
+    for (int x = 0; x < w; ++x) {
+      const std::size_t px = std::size_t(y) * w + x;
+      const Eigen::Vector3d d = ray(px);
+      const solver::RayStop stop = field.trace(origin, d);
+      length[px] = static_cast<float>(stop.t);
+      if (stop.surface()) {
+        f.depth[px] = static_cast<float>(stop.t);
+        f.object[px] = stop.object;
+      }
+      field.transmittance(origin, d, stop.t, trans, blur ? std::span<float>(sharp) : std::span<float>());
+      field.end_radiance(stop, d, end);
+      float* out = f.radiance.data() + px * nb;
+      if (blur) {
+        float* pk = peak.data() + px * st;
+        for (int k = 0; k < st; ++k) pk[k] = (trans[k] - sharp[k]) * end[k];
+        for (int k = 0; k < nb; ++k) out[k] = sharp[k] * end[k];
+      } else {
+        for (int k = 0; k < nb; ++k) out[k] = trans[k] * end[k];
+      }
+    }
+    spent[std::size_t(worker)].surfaces += since(t0);
+  });
+  if (blur) {
+    // The frame's typical peak depth f b D, from the median surface distance.
+    const auto t0 = Clock::now();
+    std::vector<float> depths;
+    for (std::size_t px = 0; px < pixels; px += 7)
+      if (std::isfinite(f.depth[px])) depths.push_back(f.depth[px]);
+    double median = 0.0;
+    if (!depths.empty()) {
+      std::nth_element(depths.begin(), depths.begin() + std::ptrdiff_t(depths.size() / 2), depths.end());
+      median = depths[depths.size() / 2];
+    }
+    std::vector<double> lambda(static_cast<std::size_t>(nb));
+    for (int k = 0; k < nb; ++k) lambda[std::size_t(k)] = blur->peak_rate(k) * median;
+    blur->apply(w, h, st, peak, lambda, workers);
+    parallel_rows(h, workers, [&](int y, int) {
+      for (int x = 0; x < w; ++x) {
+        const std::size_t px = std::size_t(y) * w + x;
+        const float* pk = peak.data() + px * st;
+        float* out = f.radiance.data() + px * nb;
+        for (int k = 0; k < nb; ++k) out[k] += pk[k];
+      }
+    });
+    spent[0].blur += since(t0) * workers;  // wall time on every worker
+  }
+
+  // In-scattered light on the lattice, with its rate of change along the ray.
+  const int step = lattice_step(options, w);
+  const LatticeAxis ax(w, step), ay(h, step);
+  const std::size_t nodes = std::size_t(ax.n) * ay.n;
+  std::vector<float> node_light(nodes * st), node_rate(nodes * st), node_length(nodes);
+  auto in_scattered = [&](std::size_t px, float* out, float* rate, RenderTimes& t) {
+    const Eigen::Vector3d d = ray(px);
+    const std::span<float> o(out, std::size_t(st)), r = rate ? std::span<float>(rate, std::size_t(st)) : std::span<float>();
+    std::fill(o.begin(), o.end(), 0.0f);
+    std::fill(r.begin(), r.end(), 0.0f);
+    const auto t0 = Clock::now();
+    field.add_stored_light(origin, d, length[px], o, r);
+    const auto t1 = Clock::now();
+    field.add_vehicle_veil(origin, d, length[px], o, r);
+    t.march += std::chrono::duration<double>(t1 - t0).count();
+    t.veil += since(t1);
+  };
+  parallel_rows(ay.n, workers, [&](int j, int worker) {
+    for (int i = 0; i < ax.n; ++i) {
+      const std::size_t node = std::size_t(j) * ax.n + i;
+      const std::size_t px = std::size_t(ay.pixel(j)) * w + ax.pixel(i);
+      node_length[node] = length[px];
+      in_scattered(px, node_light.data() + node * st, node_rate.data() + node * st, spent[std::size_t(worker)]);
+    }
+  });
+
+  // Every pixel: the lattice's light, moved to the pixel's ray length, or its own.
+  parallel_rows(h, workers, [&](int y, int worker) {
+    RenderTimes& t = spent[std::size_t(worker)];
+    std::vector<float> light(static_cast<std::size_t>(st));
+    int j;
+    float fy;
+    ay.cell(y, j, fy);
+    const auto t_row = Clock::now();
+    const double own_before = t.march + t.veil;
+    for (int x = 0; x < w; ++x) {
+      const std::size_t px = std::size_t(y) * w + x;
+      int i;
+      float fx;
+      ax.cell(x, i, fx);
+      const std::size_t corner[4] = {std::size_t(j) * ax.n + i, std::size_t(j) * ax.n + std::min(i + 1, ax.n - 1),
+                                     std::size_t(std::min(j + 1, ay.n - 1)) * ax.n + i,
+                                     std::size_t(std::min(j + 1, ay.n - 1)) * ax.n + std::min(i + 1, ax.n - 1)};
+      const float weight[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+      const float len = length[px];
+      float total = 0.0f, usable = 0.0f;
+      for (int k = 0; k < st; ++k) light[k] = 0.0f;
+      for (int c = 0; c < 4; ++c) {
+        if (weight[c] <= 0.0f) continue;
+        total += weight[c];
+        const float dl = len - node_length[corner[c]];
+        if (std::abs(dl) > static_cast<float>(kDepthTolerance) * std::max(len, node_length[corner[c]])) continue;
+        usable += weight[c];
+        const float* a = node_light.data() + corner[c] * st;
+        const float* r = node_rate.data() + corner[c] * st;
+        for (int k = 0; k < st; ++k) light[k] += weight[c] * (a[k] + dl * r[k]);
+      }
+      if (usable >= 0.25f * total) {
+        const float norm = 1.0f / usable;
+        for (int k = 0; k < st; ++k) light[k] *= norm;
+      } else {
+        in_scattered(px, light.data(), nullptr, t);
+      }
+      float* out = f.radiance.data() + px * nb;
+      for (int k = 0; k < nb; ++k) out[k] += light[k];
+    }
+    t.interpolation += since(t_row) - (t.march + t.veil - own_before);
+  });
+  if (times)
+    for (const auto& t : spent) *times += t;
   return f;
 }
 
-DevelopedFrame develop(const BandFrame& frame, const Camera& camera, const spectral::SensorResponse& sensor,
+BandFrame render_bands(const solver::LightField& field, const Pose& pose, const Camera& camera,
+                       const CameraMount& mount, int threads) {
+  RenderOptions o;
+  o.threads = threads;
+  return render_bands(field, pose, PixelRays(camera), mount, o);
+}
+
+DevelopedFrame develop(const BandFrame& frame, const PixelRays& rays, const spectral::SensorResponse& sensor,
                        const spectral::Exposure& exposure) {
   DevelopedFrame d;
   d.width = frame.width;
   d.height = frame.height;
   d.channels = sensor.channels;
-  d.linear.assign(std::size_t(d.width) * d.height * d.channels, 0.0f);
-  spectral::BandVector l(frame.bands, 0.0);
-  for (int y = 0; y < d.height; ++y)
-    for (int x = 0; x < d.width; ++x) {
-      const std::size_t px = std::size_t(y) * d.width + x;
-      for (int b = 0; b < frame.bands; ++b) l[b] = frame.radiance[px * frame.bands + b];
-      const double v = camera.vignetting(x + 0.5, y + 0.5);
-      const auto c = exposure.apply(sensor.apply(l));
-      for (int ch = 0; ch < d.channels; ++ch) d.linear[px * d.channels + ch] = static_cast<float>(v * c[ch]);
+  const std::size_t pixels = std::size_t(d.width) * d.height;
+  d.linear.assign(pixels * d.channels, 0.0f);
+  // Per channel: the sensor weight of each band, times exposure and white balance.
+  const int nb = frame.bands;
+  std::vector<float> weight(std::size_t(d.channels) * nb);
+  const std::array<double, 3> scale = exposure.apply({1.0, 1.0, 1.0});
+  for (int c = 0; c < d.channels; ++c)
+    for (int b = 0; b < nb; ++b) weight[std::size_t(c) * nb + b] = static_cast<float>(sensor.weight[c][b] * scale[c]);
+  for (std::size_t px = 0; px < pixels; ++px) {
+    const float* l = frame.radiance.data() + px * nb;
+    for (int c = 0; c < d.channels; ++c) {
+      const float* wc = weight.data() + std::size_t(c) * nb;
+      float v = 0.0f;
+      for (int b = 0; b < nb; ++b) v += wc[b] * l[b];
+      d.linear[px * d.channels + c] = rays.vignetting[px] * v;
     }
+  }
   return d;
+}
+
+DevelopedFrame develop(const BandFrame& frame, const Camera& camera, const spectral::SensorResponse& sensor,
+                       const spectral::Exposure& exposure) {
+  return develop(frame, PixelRays(camera), sensor, exposure);
 }
 
 double auto_exposure_gain(const DevelopedFrame& f, double percentile, double target) {
   if (f.linear.empty()) return 1.0;
-  std::vector<float> v = f.linear;
+  const std::size_t every = std::max<std::size_t>(1, f.linear.size() >> 17);
+  std::vector<float> v;
+  v.reserve(f.linear.size() / every + 1);
+  for (std::size_t i = 0; i < f.linear.size(); i += every) v.push_back(f.linear[i]);
   const auto k = static_cast<std::ptrdiff_t>(std::clamp(percentile, 0.0, 1.0) * double(v.size() - 1));
   std::nth_element(v.begin(), v.begin() + k, v.end());
   const double p = v[static_cast<std::size_t>(k)];
@@ -84,9 +278,17 @@ double auto_exposure_gain(const DevelopedFrame& f, double percentile, double tar
 }
 
 std::vector<std::uint8_t> encode_srgb8(const DevelopedFrame& f) {
+  // A table over linear values in steps of 2^-16: its codes differ from
+  // quantize(srgb_encode(v), 8) only where v is within 2^-16 of a code boundary.
+  static const std::vector<std::uint8_t> table = [] {
+    std::vector<std::uint8_t> t(65537);
+    for (std::size_t i = 0; i < t.size(); ++i)
+      t[i] = static_cast<std::uint8_t>(spectral::quantize(spectral::srgb_encode(double(i) / 65536.0), 8));
+    return t;
+  }();
   std::vector<std::uint8_t> out(f.linear.size());
   for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = static_cast<std::uint8_t>(spectral::quantize(spectral::srgb_encode(f.linear[i]), 8));
+    out[i] = table[static_cast<std::size_t>(std::clamp(f.linear[i], 0.0f, 1.0f) * 65536.0f + 0.5f)];
   return out;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// Camera frames through a solved volume: one ray per pixel through the light
-// field (the solver's transfer law and stored SH sources, surfaces lit by the
-// direct beams at the hit point and by the solved diffuse irradiance), then the
+// Camera frames through a solved volume (docs/renderer.md): one ray per pixel
+// to the surface it ends on, lit per pixel (direct beams with shadows, cones
+// and inverse squares, plus the solved diffuse irradiance); the light
+// scattered into the rays (the stored SH sources and the vehicle lamps' veil)
+// on a coarser lattice of pixels, interpolated with the rays' lengths; then the
 // sensor: band radiances -> channel values with exposure, gain and vignetting.
 
 #include <Eigen/Core>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "murk/core/render/camera.h"
+#include "murk/core/render/peak_blur.h"
 #include "murk/core/render/trajectory.h"
 #include "murk/core/solver/light_field.h"
 #include "murk/core/spectral/sensor.h"
@@ -25,6 +28,14 @@ struct CameraMount {
 // Rotation taking camera-frame vectors (x right, y down, z forward) to the vehicle frame.
 Eigen::Matrix3d vehicle_from_camera(const CameraMount& mount);
 
+// Each pixel's ray (camera frame) and vignetting, computed once per camera.
+struct PixelRays {
+  int width = 0, height = 0;
+  std::vector<Eigen::Vector3f> direction;  // unit, in the water
+  std::vector<float> vignetting;
+  explicit PixelRays(const Camera& camera);
+};
+
 struct BandFrame {
   int width = 0, height = 0, bands = 0;
   std::vector<float> radiance;  // W m^-2 sr^-1 per band, [(y * width + x) * bands + band]
@@ -32,7 +43,31 @@ struct BandFrame {
   std::vector<int> object;      // the object the ray ends on, -1 for the seabed or none
 };
 
-// threads 0: all cores.
+struct RenderOptions {
+  // The in-scattered light is computed every `lattice` pixels and interpolated
+  // between them (depth-aware; pixels whose ray length differs from all
+  // neighbours' by more than 10 % get their own). 1: every pixel; 0: about 80
+  // lattice points across the image.
+  int lattice = 0;
+  int threads = 0;  // 0: all cores
+  // The delta-M peak's distance blur (peak_blur.h); null: surfaces arrive
+  // attenuated by the scaled K' and sharp.
+  const PeakBlur* peak_blur = nullptr;
+};
+
+// Thread seconds spent in each part of render_bands.
+struct RenderTimes {
+  double surfaces = 0.0;  // tracing to the surfaces and lighting them
+  double march = 0.0;     // the stored sources along lattice rays
+  double veil = 0.0;      // the vehicle lamps' single scattering along lattice rays
+  double interpolation = 0.0;
+  double blur = 0.0;      // the peak's distance blur
+  RenderTimes& operator+=(const RenderTimes& o);
+};
+
+BandFrame render_bands(const solver::LightField& field, const Pose& pose, const PixelRays& rays,
+                       const CameraMount& mount, const RenderOptions& options, RenderTimes* times = nullptr);
+// The same, building the rays; threads 0: all cores.
 BandFrame render_bands(const solver::LightField& field, const Pose& pose, const Camera& camera,
                        const CameraMount& mount, int threads = 0);
 
@@ -41,15 +76,41 @@ struct DevelopedFrame {
   std::vector<float> linear;  // sensor values, [(y * width + x) * channels + c]
 };
 
+DevelopedFrame develop(const BandFrame& frame, const PixelRays& rays, const spectral::SensorResponse& sensor,
+                       const spectral::Exposure& exposure);
 DevelopedFrame develop(const BandFrame& frame, const Camera& camera, const spectral::SensorResponse& sensor,
                        const spectral::Exposure& exposure);
 
 // Auto exposure: the gain that puts the given percentile of channel values at
-// `target` (as a camera's metering would), or 1 for a black frame.
+// `target` (as a camera's metering would), or 1 for a black frame. Large
+// frames are metered on a regular subsample of about 2^17 values.
 double auto_exposure_gain(const DevelopedFrame& frame, double percentile = 0.99, double target = 0.8);
 
 // sRGB-encoded 8-bit pixels (linear values clipped at 1).
 std::vector<std::uint8_t> encode_srgb8(const DevelopedFrame& frame);
 std::vector<std::uint16_t> encode_srgb16(const DevelopedFrame& frame);
 
+// The number of threads `threads` means (0: all cores).
+int thread_count(int threads);
+// Runs f(row, worker) for rows [0, n) on thread_count(threads) workers
+// numbered 0, 1, ...; rows go to whichever worker is free.
+template <class F>
+void parallel_rows(int n, int threads, F&& f);
+
 }  // namespace murk::render
+
+#include <atomic>
+#include <thread>
+
+template <class F>
+void murk::render::parallel_rows(int n, int threads, F&& f) {
+  const int t = std::max(1, std::min(n, thread_count(threads)));
+  std::atomic<int> next{0};
+  auto worker = [&](int w) {
+    for (int row; (row = next.fetch_add(1)) < n;) f(row, w);
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < t; ++i) pool.emplace_back(worker, i);
+  worker(0);
+  for (auto& th : pool) th.join();
+}

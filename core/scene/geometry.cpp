@@ -45,21 +45,35 @@ ObjectSet::ObjectSet(const SceneDesc& scene) {
       const auto line = cable_centreline(*c);
       // A buried cable sinks so its top is burial_m below the seabed.
       const double sink = c->burial_m > 0.0 ? c->burial_m + 2.0 * c->radius_m : 0.0;
+      // Runs of a few capsules share a bounding box, so a ray near one part of
+      // the cable tests only that part's capsules.
+      constexpr std::size_t kRun = 4;
       Chain chain;
-      chain.first = capsules_.size();
-      chain.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-      chain.hi = -chain.lo;
+      auto start = [&] {
+        chain.first = capsules_.size();
+        chain.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+        chain.hi = -chain.lo;
+      };
+      auto finish = [&] {
+        chain.count = capsules_.size() - chain.first;
+        if (chain.count > 0) chains_.push_back(chain);
+      };
+      start();
       for (std::size_t k = 0; k + 1 < line.size(); ++k) {
         Vec3 a = line[k], b = line[k + 1];
         a.z() -= sink;
         b.z() -= sink;
         if (std::max(a.z(), b.z()) + c->radius_m <= seabed_z) continue;  // wholly buried
-        capsules_.push_back({a, b, c->radius_m, o});
+        const double rb = 0.5 * (b - a).norm() + c->radius_m;
+        capsules_.push_back({a, b, c->radius_m, o, 0.5 * (a + b), rb * rb});
         chain.lo = chain.lo.cwiseMin(a.cwiseMin(b) - Vec3::Constant(c->radius_m));
         chain.hi = chain.hi.cwiseMax(a.cwiseMax(b) + Vec3::Constant(c->radius_m));
+        if (capsules_.size() - chain.first == kRun) {
+          finish();
+          start();
+        }
       }
-      chain.count = capsules_.size() - chain.first;
-      if (chain.count > 0) chains_.push_back(chain);
+      finish();
     } else if (const auto* b = std::get_if<BoxDesc>(&obj.shape)) {
       albedo_.push_back(b->albedo);
       boxes_.push_back({b->min, b->max, o});
@@ -115,6 +129,7 @@ std::optional<Hit> ObjectSet::intersect(const Vec3& p, const Vec3& d, double t_m
       take(t0, b.object, n);
     }
   }
+  const Vec3 inv_d(1.0 / d.x(), 1.0 / d.y(), 1.0 / d.z());
   for (const auto& chain : chains_) {
     // Slab test against the chain's box first.
     double t0 = t_min, t1 = best ? best->t : t_max;
@@ -123,7 +138,7 @@ std::optional<Hit> ObjectSet::intersect(const Vec3& p, const Vec3& d, double t_m
         if (p[a] < chain.lo[a] || p[a] > chain.hi[a]) t0 = t1 + 1.0;
         continue;
       }
-      double ta = (chain.lo[a] - p[a]) / d[a], tb = (chain.hi[a] - p[a]) / d[a];
+      double ta = (chain.lo[a] - p[a]) * inv_d[a], tb = (chain.hi[a] - p[a]) * inv_d[a];
       if (ta > tb) std::swap(ta, tb);
       t0 = std::max(t0, ta);
       t1 = std::min(t1, tb);
@@ -133,11 +148,9 @@ std::optional<Hit> ObjectSet::intersect(const Vec3& p, const Vec3& d, double t_m
     const Capsule& c = capsules_[ci];
     {
       // The capsule's bounding sphere: most rays pass it by.
-      const Vec3 mid = 0.5 * (c.a + c.b);
-      const double rb = 0.5 * (c.b - c.a).norm() + c.r;
-      const Vec3 m = p - mid;
+      const Vec3 m = p - c.mid;
       const double bq = m.dot(d);
-      if (m.squaredNorm() - bq * bq > rb * rb) continue;
+      if (m.squaredNorm() - bq * bq > c.rb2) continue;
     }
     // Infinite cylinder about the segment, then the end spheres.
     const Vec3 ab = c.b - c.a, ao = p - c.a;

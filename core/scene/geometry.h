@@ -29,8 +29,8 @@ class ObjectSet {
   const BandVector& albedo(std::size_t object) const { return albedo_[object]; }
 
  private:
-  struct Capsule { Vec3 a, b; double r; std::size_t object; };
-  // A cable's capsules with their bounding box, so most rays skip them at once.
+  struct Capsule { Vec3 a, b; double r; std::size_t object; Vec3 mid; double rb2; };  // with its bounding sphere
+  // A run of a cable's capsules with their bounding box, so most rays skip them at once.
   struct Chain { std::size_t first = 0, count = 0; Vec3 lo, hi; };
   struct Box { Vec3 lo, hi; std::size_t object; };
   struct Sphere { Vec3 c; double r; std::size_t object; };

@@ -29,6 +29,8 @@ struct CameraDesc {
   double full_well_e = 0.0, read_noise_e = 0.0;
   int bits = 8;                              // 8 or 16 for PNG output
   unsigned seed = 1;
+  bool peak_blur = true;                     // the delta-M forward peak's distance blur
+  int motion_blur_samples = 0;               // poses averaged over the exposure; 0: no motion blur
 };
 
 struct WaypointDesc {

@@ -77,6 +77,16 @@ void camera(MapReader& top, CameraDesc& c, Diagnostics& d) {
     if (*v != 8 && *v != 16) d.error(m.path("bits"), "must be 8 or 16, got " + std::to_string(*v));
     else c.bits = *v;
   }
+  if (auto v = m.boolean("peak_blur")) c.peak_blur = *v;
+  if (m.has("motion_blur")) {
+    MapReader bm(m.get("motion_blur"), m.path("motion_blur"), d);
+    if (auto v = bm.integer("samples", true)) {
+      if (check_range(*v, 2, 64, false, false, bm.path("samples"), d)) c.motion_blur_samples = *v;
+    }
+    bm.finish();
+  } else {
+    m.allow("motion_blur");
+  }
   m.finish();
 }
 

@@ -1,10 +1,20 @@
 #pragma once
-// Radiance and irradiance anywhere in a solved volume: direct beams from the
-// lights (exact Beer-Lambert through the voxels) plus the diffuse field, found
-// by marching back along the ray through the stored SH sources with the same
-// transfer law as the sweeps. Negative SH ringing is clamped to zero here.
+// Radiance and irradiance anywhere in a solved volume, with the vehicle at any
+// pose (docs/renderer.md):
+// - direct beams from every light at the point (exact Beer-Lambert with the
+//   delta-M scaled extinction, spot cones, inverse squares, shadows);
+// - the diffuse field, marched back along the ray through the stored SH
+//   sources with the same transfer law as the sweeps (ringing clamped at 0);
+// - in a split volume (SolvedVolume::vehicle_split), the vehicle lamps' first
+//   scattering computed along the ray for the vehicle's pose, with the exact
+//   phase function (the backscatter veil), and their higher orders taken from
+//   the solve moved with the vehicle: shifted horizontally and turned with its
+//   heading. That reuse assumes laterally uniform water and a flat seabed at
+//   the solved altitude; pitch, roll and altitude changes are not moved.
 
 #include <Eigen/Core>
+#include <memory>
+#include <span>
 #include <vector>
 
 #include "murk/core/scene/geometry.h"
@@ -29,39 +39,94 @@ struct ProbeResult {
   std::vector<std::vector<double>> radiance;
 };
 
+// Where a ray from inside the water ends.
+enum class RayEnd { none, seabed, object, top };
+
+struct RayStop {
+  RayEnd end = RayEnd::none;
+  double t = 0.0;  // distance to the surface, or to where the ray leaves the grid
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  int object = -1;
+  bool surface() const { return end == RayEnd::seabed || end == RayEnd::object; }
+};
+
 class LightField {
  public:
+  // With the vehicle where the volume was solved. Keeps what it needs: the
+  // volume need not outlive the field.
   explicit LightField(const SolvedVolume& volume);
 
-  int bands() const { return static_cast<int>(volume_.bands.size()); }
-  // Moves the vehicle (and its lamps) for the direct light; the diffuse field
-  // stays the one solved at the scene's vehicle pose.
-  void set_vehicle(const scene::VehicleDesc& vehicle) { lights_.vehicle = vehicle; }
+  // This field with the vehicle (its lamps, and their scattered light) at
+  // `vehicle`. Cheap: the solved data are shared.
+  LightField moved(const scene::VehicleDesc& vehicle) const;
+  void set_vehicle(const scene::VehicleDesc& vehicle) { *this = moved(vehicle); }
+  const scene::VehicleDesc& vehicle() const;
+
+  int bands() const;
+  // The length of the float spans below: bands() rounded up to a multiple of 4
+  // (the padding stays 0).
+  int band_stride() const;
+  const scene::SceneDesc& scene() const;
+  bool uniform_water() const;
+  // The scaled extinction K' (delta-M) and the unscaled one c = a + b of band
+  // k at p, 1/m.
+  double extinction(int band, const Eigen::Vector3d& p) const;
+  double unscaled_extinction(int band, const Eigen::Vector3d& p) const;
+
   // Diffuse radiance arriving at p from direction `from` (unit, pointing away
   // from p), per band: in-scattered light along the ray plus the surface it
-  // ends on, lit by the direct beams at the hit point (exact shadows, cones and
-  // inverse squares) and by the solved diffuse irradiance. `hit`, if given,
-  // receives that surface.
+  // ends on, lit by the direct beams at the hit point and the diffuse
+  // irradiance of the solve. `hit`, if given, receives that surface.
   std::vector<double> radiance(const Eigen::Vector3d& p, const Eigen::Vector3d& from, SurfaceHit* hit = nullptr) const;
   // Irradiances at p, integrating the diffuse radiance over a product set of
   // polar x 2 polar directions.
-  ProbeResult probe(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& directions,
-                    int polar = 16) const;
-  // The source G (W m^-3 sr^-1) of band b in voxel v toward `travel`, clamped at 0.
-  double source(int band, std::size_t voxel, const Eigen::Vector3d& travel) const;
+  ProbeResult probe(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& directions, int polar = 16) const;
+
+  // The pieces of radiance(), for the renderer. Spans hold band_stride() floats.
+  // radiance = in_scattered + transmittance * end_radiance.
+  RayStop trace(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const;
+  // exp(-integral of K' ds) from p to p + t d, per band; `unscaled`, if not
+  // empty, receives exp(-integral of c ds) (c = a + b: no peak cut out).
+  void transmittance(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
+                     std::span<float> unscaled = {}) const;
+  // Light scattered toward p into the ray p + s d, 0 <= s <= t, attenuated on
+  // the way to p (W m^-2 sr^-1). `rate`, if not empty, receives its derivative
+  // with respect to t at t (what a slightly longer ray would add per metre).
+  void in_scattered(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
+                    std::span<float> rate = {}) const;
+  // Radiance leaving the ray's end back along -d, not attenuated: a lit
+  // surface, or at the top the sky and what the water surface reflects.
+  void end_radiance(const RayStop& stop, const Eigen::Vector3d& d, std::span<float> out) const;
+  // Direct irradiance from every light at p (shadowed, attenuated), reusing
+  // out's storage.
+  struct Beam {
+    Eigen::Vector3d direction;      // of travel
+    std::vector<float> irradiance;  // band_stride(), W/m^2 on a plane facing the beam
+  };
+  void direct_beams(const Eigen::Vector3d& p, std::vector<Beam>& out) const;
+
+  // The two parts of in_scattered, each added to out (and rate): the light of
+  // the stored sources (the lights that stay put and the vehicle lamps'
+  // higher orders), and the vehicle lamps' first scattering for this pose (0
+  // unless the volume is split).
+  void add_stored_light(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
+                        std::span<float> rate = {}) const;
+  void add_vehicle_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
+                        std::span<float> rate = {}) const;
+
+  struct Shared;
+  struct Pose;
 
  private:
-  void radiance_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, double weight, int depth,
-                     std::vector<double>& out, SurfaceHit* surface) const;
-  // Radiance leaving a Lambertian surface point q with normal n toward the viewer.
-  void lambertian(const Eigen::Vector3d& q, const Eigen::Vector3d& n, const spectral::BandVector& albedo,
-                  std::size_t column, const std::vector<double>& attenuation, std::vector<double>& out) const;
+  LightField(std::shared_ptr<const Shared> shared, std::shared_ptr<const Pose> pose)
+      : shared_(std::move(shared)), pose_(std::move(pose)) {}
+  void radiance_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int depth, std::span<float> out,
+                     RayStop* stop) const;
+  void end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, int depth, std::span<float> out) const;
 
-  const SolvedVolume& volume_;
-  scene::SceneDesc lights_;  // the scene, with the vehicle where the direct light is wanted
-  Boundaries bounds_;
-  scene::ObjectSet objects_;
-  std::vector<BandMedium> media_;
+  std::shared_ptr<const Shared> shared_;
+  std::shared_ptr<const Pose> pose_;
 };
 
 }  // namespace murk::solver

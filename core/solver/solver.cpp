@@ -109,6 +109,14 @@ std::string SolveReport::text() const {
 
 namespace {
 
+// Lights solved together. A split volume solves the vehicle lamps apart from
+// the rest (the transport is linear, so the two fields add up to the whole).
+struct LightSet {
+  DirectLoad direct;
+  bool vehicle = false;  // the vehicle lamps
+  bool sky = false;      // the sky enters at the top with this set
+};
+
 // Everything the bands share.
 struct Context {
   const scene::SceneDesc* scene = nullptr;
@@ -117,7 +125,7 @@ struct Context {
   Boundaries bounds;
   Quadrature quad;
   std::vector<BandMedium> media;
-  DirectLoad direct;
+  std::vector<LightSet> sets;  // solved one after another, each to its own source
   std::vector<double> seabed_albedo;  // [column * bands + band]
   std::vector<bool> skip;
   bool single_scattering = false;
@@ -128,18 +136,19 @@ struct Context {
   std::atomic<int> bands_done{0};
 };
 
-// The first-order state b: direct light's first scattering, the seabed's
-// reflection of direct light, object reflections and the sky at the top.
-void first_order(const Context& ctx, int band, const SweepSetup& s, TransportState& b) {
+// The first-order state b of one light set: direct light's first scattering,
+// the seabed's reflection of direct light, object reflections and the sky at the top.
+void first_order(const Context& ctx, const LightSet& set, int band, const SweepSetup& s, TransportState& b) {
   const Grid& g = ctx.grid;
   const BandMedium& m = ctx.media[band];
-  const int nb = ctx.direct.bands;
+  const DirectLoad& direct = set.direct;
+  const int nb = direct.bands;
   const int order = m.sh_order;
   b.resize(s);
   b.set_zero();
   std::vector<double> y(static_cast<std::size_t>(s.ncoef));
   const double inv_v = 1.0 / g.volume();
-  for (const auto& light : ctx.direct.lights) {
+  for (const auto& light : direct.lights) {
     for (std::size_t v = 0; v < g.count(); ++v) {
       const double c = light.collided[v * nb + band];
       if (c <= 0.0) continue;
@@ -165,12 +174,13 @@ void first_order(const Context& ctx, int band, const SweepSetup& s, TransportSta
     }
   }
   for (std::size_t v = 0; v < g.count(); ++v) {
-    const double q = ctx.direct.object_reflected[v * nb + band];
+    const double q = direct.object_reflected[v * nb + band];
     if (q > 0.0) b.source(0, static_cast<Eigen::Index>(v)) += static_cast<float>(q * inv_v / kSqrt4Pi);
   }
   const double a_col = g.voxel.x() * g.voxel.y();
   for (std::size_t c = 0; c < b.seabed.size(); ++c)
-    b.seabed[c] = s.seabed_albedo[c] * ctx.direct.seabed[c * nb + band] / a_col / s.hemisphere;
+    b.seabed[c] = s.seabed_albedo[c] * direct.seabed[c * nb + band] / a_col / s.hemisphere;
+  if (!set.sky) return;
   const std::size_t cols = g.columns();
   for (std::size_t d = 0; d < ctx.quad.size(); ++d) {
     const double l = sky_radiance_in_water(*ctx.scene, ctx.bounds, band, ctx.quad.ordinates[d].omega);
@@ -211,7 +221,7 @@ class BandSolver {
     band_ = band;
     const auto t0 = Clock::now();
     const Grid& g = ctx_.grid;
-    const int nb = ctx_.direct.bands;
+    const int nb = static_cast<int>(ctx_.media.size());
     std::vector<double> albedo(ctx_.bounds.seabed ? g.columns() : 0);
     for (std::size_t c = 0; c < albedo.size(); ++c) albedo[c] = ctx_.seabed_albedo[c * nb + band_];
     setup_ = make_sweep_setup(g, ctx_.bounds, ctx_.quad, ctx_.media[band_], albedo);
@@ -219,60 +229,39 @@ class BandSolver {
     // sweep is big enough to pay for starting threads.
     const int active = std::max(1, ctx_.active_bands);
     if (g.count() * ctx_.quad.size() > 200000) setup_.threads = std::max(1, ctx_.settings.threads / active);
-    first_order(ctx_, band_, setup_, b_);
-    const double scale = std::max(b_.power(setup_), 1e-300);
-    rep.max_albedo = ctx_.media[band_].max_albedo();
-
-    TransportState& x = x_;
-    TransportState& tx = tx_;
-    x = b_;
-    tx.resize(setup_);
-    if (ctx_.single_scattering) {
-      rep.method = "single scattering";
-    } else {
-      const bool gmres = ctx_.settings.acceleration == Acceleration::gmres ||
-                         (ctx_.settings.acceleration == Acceleration::automatic && rep.max_albedo >= 0.8);
-      rep.method = gmres ? "gmres" : "source iteration";
-      if (gmres) solve_gmres(x, rep);
-      else solve_source_iteration(x, scale, rep);
-    }
-    // A last sweep with the converged sources gives the tallies; b + T x is the
-    // stored source (the sum of all orders).
-    timed_sweep(x, rep);
-    ++rep.sweeps;
-    scatter(setup_, result_, tx);
-    tx.axpy(1.0f, b_);
-    const DirectTallies& dt = ctx_.direct.tallies[band_];
     const BandMedium& m = ctx_.media[band_];
-    double direct_absorbed = 0.0;
-    for (const auto& light : ctx_.direct.lights)
-      for (std::size_t v = 0; v < g.count(); ++v) {
-        const std::size_t mv = m.at(v);
-        if (m.sigma_t[mv] > 0.0) direct_absorbed += light.collided[v * nb + band_] * m.sigma_a[mv] / m.sigma_t[mv];
-      }
-    double seabed_direct_absorbed = 0.0;
+    rep.max_albedo = m.max_albedo();
+    const bool gmres = ctx_.settings.acceleration == Acceleration::gmres ||
+                       (ctx_.settings.acceleration == Acceleration::automatic && rep.max_albedo >= 0.8);
+    rep.method = ctx_.single_scattering ? "single scattering" : gmres ? "gmres" : "source iteration";
+    out.medium = m;
+    out.seabed_albedo = albedo;
     out.seabed_direct.assign(albedo.size(), 0.0);
-    out.seabed_diffuse = result_.seabed_in;
-    const double a_col = g.voxel.x() * g.voxel.y();
-    for (std::size_t c = 0; c < albedo.size(); ++c) {
-      const double p = ctx_.direct.seabed[c * nb + band_];
-      out.seabed_direct[c] = p / a_col;
-      seabed_direct_absorbed += (1.0 - albedo[c]) * p;
+    out.seabed_diffuse.assign(albedo.size(), 0.0);
+    Eigen::MatrixXf all_orders = Eigen::MatrixXf::Zero(setup_.ncoef, static_cast<Eigen::Index>(g.count()));
+    bool converged = !ctx_.single_scattering;
+    for (const LightSet& set : ctx_.sets) {
+      rep.converged = false;
+      solve_set(set, gmres, rep);
+      converged = converged && rep.converged;
+      for (std::size_t c = 0; c < albedo.size(); ++c) {
+        out.seabed_direct[c] += set.direct.seabed[c * nb + band_] / (g.voxel.x() * g.voxel.y());
+        out.seabed_diffuse[c] += result_.seabed_in[c];
+      }
+      all_orders += tx_.source;
+      if (set.vehicle) {
+        // Orders >= 2: the renderer computes the first scattering per frame.
+        const Eigen::MatrixXf beyond_first = tx_.source - b_.source;
+        out.vehicle_source.assign(beyond_first.data(), beyond_first.data() + beyond_first.size());
+        out.seabed_diffuse_vehicle = result_.seabed_in;
+      } else {
+        out.source.assign(tx_.source.data(), tx_.source.data() + tx_.source.size());
+      }
     }
-    double sky = 0.0;
-    for (std::size_t d = 0; d < ctx_.quad.size(); ++d) {
-      const auto& o = ctx_.quad.ordinates[d];
-      double s = 0.0;
-      for (std::size_t c = 0; c < g.columns(); ++c) s += double(b_.top_in[d * g.columns() + c]);
-      sky += s * std::abs(o.omega.z()) * o.weight * a_col;
-    }
-    rep.emitted = dt.emitted + sky;
-    rep.absorbed_water = direct_absorbed + result_.absorbed;
-    rep.absorbed_surfaces = seabed_direct_absorbed + result_.seabed_absorbed + dt.objects_absorbed;
-    rep.escaped = dt.escaped + result_.escaped;
-    rep.lost = dt.lost;
-    // Ringing: the share of the stored source that is negative at the ordinates.
-    result_.source_at.noalias() = tx.source.transpose() * setup_.eval.transpose();
+    rep.converged = converged;
+    // Ringing: the share of the whole source (every light, every order) that is
+    // negative at the ordinates.
+    result_.source_at.noalias() = all_orders.transpose() * setup_.eval.transpose();
     const Eigen::MatrixXf& at = result_.source_at;
     double neg = 0.0, total = 0.0;
     for (Eigen::Index d = 0; d < at.cols(); ++d) {
@@ -284,13 +273,55 @@ class BandSolver {
       }
     }
     rep.negative_source_fraction = total > 0.0 ? neg / total : 0.0;
-    out.medium = m;
-    out.seabed_albedo = albedo;
-    out.source.assign(tx.source.data(), tx.source.data() + tx.source.size());
     rep.seconds = seconds_since(t0);
   }
 
  private:
+  // Solves one light set: leaves b + T x (all orders) in tx_, its first order
+  // in b_ and the last sweep in result_, and adds the set's energy tallies.
+  void solve_set(const LightSet& set, bool gmres, BandReport& rep) {
+    const Grid& g = ctx_.grid;
+    const int nb = set.direct.bands;
+    first_order(ctx_, set, band_, setup_, b_);
+    const double scale = std::max(b_.power(setup_), 1e-300);
+    x_ = b_;
+    tx_.resize(setup_);
+    if (!ctx_.single_scattering) {
+      if (gmres) solve_gmres(x_, rep);
+      else solve_source_iteration(x_, scale, rep);
+    }
+    // A last sweep with the converged sources gives the tallies; b + T x is the
+    // stored source (the sum of all orders).
+    timed_sweep(x_, rep);
+    ++rep.sweeps;
+    scatter(setup_, result_, tx_);
+    tx_.axpy(1.0f, b_);
+    const DirectTallies& dt = set.direct.tallies[band_];
+    const BandMedium& m = ctx_.media[band_];
+    double direct_absorbed = 0.0;
+    for (const auto& light : set.direct.lights)
+      for (std::size_t v = 0; v < g.count(); ++v) {
+        const std::size_t mv = m.at(v);
+        if (m.sigma_t[mv] > 0.0) direct_absorbed += light.collided[v * nb + band_] * m.sigma_a[mv] / m.sigma_t[mv];
+      }
+    double seabed_direct_absorbed = 0.0;
+    for (std::size_t c = 0; c < setup_.seabed_albedo.size(); ++c)
+      seabed_direct_absorbed += (1.0 - setup_.seabed_albedo[c]) * set.direct.seabed[c * nb + band_];
+    const double a_col = g.voxel.x() * g.voxel.y();
+    double sky = 0.0;
+    for (std::size_t d = 0; d < ctx_.quad.size(); ++d) {
+      const auto& o = ctx_.quad.ordinates[d];
+      double s = 0.0;
+      for (std::size_t c = 0; c < g.columns(); ++c) s += double(b_.top_in[d * g.columns() + c]);
+      sky += s * std::abs(o.omega.z()) * o.weight * a_col;
+    }
+    rep.emitted += dt.emitted + sky;
+    rep.absorbed_water += direct_absorbed + result_.absorbed;
+    rep.absorbed_surfaces += seabed_direct_absorbed + result_.seabed_absorbed + dt.objects_absorbed;
+    rep.escaped += dt.escaped + result_.escaped;
+    rep.lost += dt.lost;
+  }
+
   void check_cancel() const {
     if (ctx_.control && ctx_.control->cancel && ctx_.control->cancel->load()) throw SolveCancelled();
   }
@@ -533,6 +564,10 @@ void plan_clip(scene::SceneDesc& sc, SolverSettings& st, std::vector<Decision>& 
       decisions.push_back({"grid", "sun or sky light every column", "not clipped"});
       return;
     }
+    if (std::get<scene::LampDesc>(l.light).mount == scene::Mount::vehicle) {
+      decisions.push_back({"grid", "vehicle lamps move with the vehicle in frames", "not clipped"});
+      return;
+    }
     lamps = true;
   }
   if (!lamps) return;
@@ -617,7 +652,24 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const std::string& scene_ya
   report.media_seconds = seconds_since(t_phase);
   t_phase = Clock::now();
   const scene::ObjectSet objects(scene);
-  ctx.direct = load_direct(scene, g, ctx.bounds, ctx.media, objects, {ctx.settings.rays_per_patch});
+  const LoadOptions load_options{ctx.settings.rays_per_patch};
+  auto is_vehicle_lamp = [](const scene::LightDesc& l) {
+    const auto* lamp = std::get_if<scene::LampDesc>(&l.light);
+    return lamp && lamp->mount == scene::Mount::vehicle;
+  };
+  vol.vehicle_split = ctx.settings.split_vehicle_lamps &&
+                      std::any_of(scene.lights.begin(), scene.lights.end(), is_vehicle_lamp);
+  if (vol.vehicle_split) {
+    scene::SceneDesc fixed = scene, vehicle = scene;
+    std::erase_if(fixed.lights, is_vehicle_lamp);
+    std::erase_if(vehicle.lights, [&](const scene::LightDesc& l) { return !is_vehicle_lamp(l); });
+    if (!fixed.lights.empty()) ctx.sets.push_back({load_direct(fixed, g, ctx.bounds, ctx.media, objects, load_options), false, true});
+    ctx.sets.push_back({load_direct(vehicle, g, ctx.bounds, ctx.media, objects, load_options), true, false});
+    report.decisions.push_back({"vehicle lamps", "they move with the vehicle in frames",
+                                "solved apart from the other lights; frames add their first scattering and move the rest"});
+  } else {
+    ctx.sets.push_back({load_direct(scene, g, ctx.bounds, ctx.media, objects, load_options), false, true});
+  }
   report.direct_seconds = seconds_since(t_phase);
   const int nb = scene.wavelengths.size();
   ctx.seabed_albedo.assign(ctx.bounds.seabed ? g.columns() * nb : 0, 0.0);
@@ -634,8 +686,10 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const std::string& scene_ya
   // Per band in flight: the source and radiance at every ordinate (floats), and
   // a few states; plus the direct loads.
   const std::size_t per_band = g.count() * (2 * ctx.quad.size() + 6 * ncoef) * sizeof(float);
+  std::size_t loads = 0;
+  for (const auto& set : ctx.sets) loads += set.direct.lights.size();
   report.memory_bytes = per_band * std::min<std::size_t>(nb, ctx.settings.threads) +
-                        ctx.direct.lights.size() * g.count() * (nb + 3) * sizeof(double);
+                        loads * g.count() * (nb + 3) * sizeof(double);
 
   vol.grid = g;
   vol.quadrature = ctx.quad.name;

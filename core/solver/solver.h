@@ -31,6 +31,10 @@ struct SolverSettings {
   int threads = 0;          // 0: all cores
   int rays_per_patch = 4;   // direct-light rays per boundary cell, per axis
   bool plan = true;         // let the planner skip what the scene does not need
+  // Solve the vehicle lamps' light apart from the other lights, so that frames
+  // can move it with the vehicle (docs/renderer.md). Costs a second solve per
+  // band when the scene has both.
+  bool split_vehicle_lamps = true;
 };
 
 // Preset values, then the scene's overrides. The SH order is capped at what the
@@ -78,9 +82,17 @@ struct SolveReport {
 struct SolvedBand {
   BandMedium medium;
   bool skipped = false;
-  std::vector<float> source;           // ncoef x voxels (column-major): SH moments of G
-  std::vector<double> seabed_direct;   // irradiance per column, W/m^2
-  std::vector<double> seabed_diffuse;  // irradiance per column, W/m^2
+  // ncoef x voxels (column-major): SH moments of the source G, all orders. In a
+  // split volume (SolvedVolume::vehicle_split) only the lights that stay put
+  // (world lamps, sun, sky); empty when there are none.
+  std::vector<float> source;
+  // Split volumes only: the vehicle lamps' source beyond their first
+  // scattering (orders >= 2, with what the seabed and objects send back), same
+  // layout. Their first scattering is left to the renderer, per frame.
+  std::vector<float> vehicle_source;
+  std::vector<double> seabed_direct;   // irradiance per column, W/m^2, every light
+  std::vector<double> seabed_diffuse;  // irradiance per column, W/m^2, every light
+  std::vector<double> seabed_diffuse_vehicle;  // split volumes: the vehicle lamps' share of seabed_diffuse
   std::vector<double> seabed_albedo;   // per column
 };
 
@@ -90,6 +102,9 @@ struct SolvedVolume {
   Grid grid;
   std::string quadrature;
   int sh_order = 0;
+  // The vehicle lamps' light is kept apart: `source` holds the other lights,
+  // `vehicle_source` the lamps' orders >= 2 (solved at scene.vehicle).
+  bool vehicle_split = false;
   std::vector<SolvedBand> bands;
   SolveReport report;
 };

@@ -120,6 +120,7 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
   for (int a = 0; a < 3; ++a) w.pod(g.voxel[a]);
   w.str(v.quadrature);
   w.pod<std::int32_t>(v.sh_order);
+  w.pod<std::uint8_t>(v.vehicle_split);
   w.pod<std::int32_t>(static_cast<std::int32_t>(v.bands.size()));
   for (const auto& b : v.bands) {
     const BandMedium& m = b.medium;
@@ -132,8 +133,10 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
     w.vec(std::vector<double>(m.chi.data(), m.chi.data() + m.chi.size()));
     w.pod<std::uint8_t>(b.skipped);
     w.vec(b.source);
+    w.vec(b.vehicle_source);
     w.vec(b.seabed_direct);
     w.vec(b.seabed_diffuse);
+    w.vec(b.seabed_diffuse_vehicle);
     w.vec(b.seabed_albedo);
   }
   // The report.
@@ -141,7 +144,8 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
   const SolverSettings& s = r.settings;
   for (int n : s.grid) w.pod<std::int32_t>(n);
   for (int n : {static_cast<int>(s.quadrature), s.sn_order, s.polar, s.azimuthal, s.sh_order, s.max_orders,
-                static_cast<int>(s.delta_m), static_cast<int>(s.acceleration), s.rays_per_patch})
+                static_cast<int>(s.delta_m), static_cast<int>(s.acceleration), s.rays_per_patch,
+                static_cast<int>(s.split_vehicle_lamps)})
     w.pod<std::int32_t>(n);
   w.pod(s.tolerance);
   w.str(r.quadrature);
@@ -190,7 +194,7 @@ SolvedVolume read_volume(const std::string& path) {
   if (!in || std::memcmp(magic, kMagic, 8) != 0) throw std::runtime_error(path + ": not a murk volume file");
   if (version != kVolumeFormatVersion)
     throw std::runtime_error(path + ": volume format version " + std::to_string(version) + ", this murk reads " +
-                             std::to_string(kVolumeFormatVersion));
+                             std::to_string(kVolumeFormatVersion) + " (solve the scene again with this murk)");
   const auto file_size = std::filesystem::file_size(path);
   if (size > file_size) throw std::runtime_error(path + ": truncated volume file");
   std::vector<char> buf(size);
@@ -212,6 +216,7 @@ SolvedVolume read_volume(const std::string& path) {
   for (int a = 0; a < 3; ++a) g.voxel[a] = r.pod<double>();
   v.quadrature = r.str();
   v.sh_order = r.pod<std::int32_t>();
+  v.vehicle_split = r.pod<std::uint8_t>() != 0;
   const int nb = r.pod<std::int32_t>();
   for (int k = 0; k < nb; ++k) {
     SolvedBand b;
@@ -227,8 +232,10 @@ SolvedVolume read_volume(const std::string& path) {
     m.chi = Eigen::Map<const Eigen::MatrixXd>(chi.data(), rows, cols);
     b.skipped = r.pod<std::uint8_t>();
     b.source = r.vec<float>();
+    b.vehicle_source = r.vec<float>();
     b.seabed_direct = r.vec<double>();
     b.seabed_diffuse = r.vec<double>();
+    b.seabed_diffuse_vehicle = r.vec<double>();
     b.seabed_albedo = r.vec<double>();
     v.bands.push_back(std::move(b));
   }
@@ -244,6 +251,7 @@ SolvedVolume read_volume(const std::string& path) {
   s.delta_m = r.pod<std::int32_t>() != 0;
   s.acceleration = static_cast<Acceleration>(r.pod<std::int32_t>());
   s.rays_per_patch = r.pod<std::int32_t>();
+  s.split_vehicle_lamps = r.pod<std::int32_t>() != 0;
   s.tolerance = r.pod<double>();
   rep.quadrature = r.str();
   rep.voxels = r.pod<std::uint64_t>();
@@ -265,9 +273,16 @@ SolvedVolume read_volume(const std::string& path) {
   if (!r.done()) throw std::runtime_error(path + ": trailing data in the payload");
   // Consistency of what the renderer will index.
   const std::size_t ncoef = std::size_t(v.sh_order + 1) * (v.sh_order + 1);
-  for (const auto& b : v.bands)
-    if (!b.skipped && b.source.size() != ncoef * g.count())
+  for (const auto& b : v.bands) {
+    if (b.skipped) continue;
+    // A split volume may have no light that stays put (an empty source).
+    if (b.source.size() != ncoef * g.count() && !(v.vehicle_split && b.source.empty()))
       throw std::runtime_error(path + ": source array does not match the grid");
+    if (b.vehicle_source.size() != (v.vehicle_split ? ncoef * g.count() : 0))
+      throw std::runtime_error(path + ": vehicle source array does not match the grid");
+    if (b.seabed_diffuse_vehicle.size() != (v.vehicle_split ? b.seabed_diffuse.size() : 0))
+      throw std::runtime_error(path + ": vehicle seabed irradiance does not match the grid");
+  }
   return v;
 }
 

@@ -10,7 +10,8 @@
 
 namespace murk::solver {
 
-inline constexpr std::uint32_t kVolumeFormatVersion = 1;
+// 2: vehicle lamps solved apart (vehicle_source, seabed_diffuse_vehicle).
+inline constexpr std::uint32_t kVolumeFormatVersion = 2;
 
 // Throws std::runtime_error when the file cannot be written.
 void write_volume(const SolvedVolume& v, const std::string& path);

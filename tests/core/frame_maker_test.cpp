@@ -107,3 +107,77 @@ TEST(RenderLoader, ReportsPathsOfBadValues) {
     }
   }
 }
+
+TEST(FrameMaker, MotionBlurAveragesPosesOverTheExposure) {
+  // A vehicle flying at 2 m/s across the cable, 2 m up, exposing for 0.2 s:
+  // the frame is the mean of frames at 5 poses spread over the exposure, so
+  // the cable's image smears along the motion: its profile's variance grows
+  // by that of the 5 sample shifts, (0.4 m fx / 2 m)^2 (5^2 - 1) / (12 5^2).
+  // A vehicle standing still gets no blur at all.
+  const auto vol = solve_scene();
+  const char* film = R"(
+camera: {width: 96, height: 72, fov_deg: 70, tilt_deg: 90, auto_exposure: false, exposure_s: 0.2, flat_port: false,
+         peak_blur: false, motion_blur: {samples: 5}}
+trajectory:
+  frame_rate: 2
+  waypoints: [{t: 0, position: [-1, -2, 2], yaw_deg: 90}, {t: 2, position: [-1, END, 2], yaw_deg: 90}]
+)";
+  auto desc_for = [&](const char* end, bool blur) {
+    std::string y = film;
+    y.replace(y.find("END"), 3, end);
+    auto d = scene::load_render_string(y);
+    if (!blur) d.camera.motion_blur_samples = 0;
+    return d;
+  };
+  {
+    const render::FrameMaker blurred(vol, desc_for("-2", true), 2), sharp(vol, desc_for("-2", false), 2);
+    const auto a = blurred.render(2).bands.radiance, b = sharp.render(2).bands.radiance;
+    for (std::size_t i = 0; i < a.size(); i += 7) EXPECT_NEAR(a[i], b[i], 1e-5f * b[i]) << "standing still";
+  }
+  const auto moving = desc_for("2", false);
+  const render::FrameMaker blurred(vol, desc_for("2", true), 2), sharp(vol, moving, 2);
+  const render::Frame f = blurred.render(2);
+  ASSERT_NEAR(f.truth.pose.position.y(), 0.0, 1e-9);
+  // The mean of sharp frames at the five times.
+  const render::Trajectory traj = render::trajectory_of(vol.scene, moving.trajectory);
+  std::vector<double> mean(f.bands.radiance.size(), 0.0);
+  for (int s = 0; s < 5; ++s) {
+    const render::Pose p = traj.at(f.truth.pose.t + ((s + 0.5) / 5 - 0.5) * 0.2);
+    const auto b = render::render_bands(solver::LightField(vol).moved(render::vehicle_at(p)), p, sharp.camera(),
+                                        render::mount_of(moving.camera), 2);
+    for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += double(b.radiance[i]) / 5.0;
+  }
+  double err = 0.0, norm = 0.0;
+  for (std::size_t i = 0; i < mean.size(); ++i) {
+    err += (double(f.bands.radiance[i]) - mean[i]) * (double(f.bands.radiance[i]) - mean[i]);
+    norm += mean[i] * mean[i];
+  }
+  EXPECT_LT(std::sqrt(err / norm), 1e-5);
+  // The cable's dip below the sand down the middle column (the sand's own
+  // gradient taken as linear across the 33 rows around the cable): its variance.
+  const render::Frame still = sharp.render(2);
+  const int w = 96, h = 72, nb = f.bands.bands, k = 5;
+  int centre = 0, count = 0;
+  for (int y = 0; y < h; ++y)
+    if (still.truth.cable_mask[std::size_t(y) * w + w / 2]) centre += y, ++count;
+  ASSERT_GT(count, 0);
+  centre /= count;
+  ASSERT_TRUE(centre >= 16 && centre + 16 < h);
+  auto dip_variance = [&](const std::vector<float>& r) {
+    auto at = [&](int y) { return double(r[(std::size_t(y) * w + w / 2) * nb + k]); };
+    const int y0 = centre - 16, y1 = centre + 16;
+    double m0 = 0.0, m1 = 0.0, m2 = 0.0;
+    for (int y = y0; y <= y1; ++y) {
+      const double sand = at(y0) + (at(y1) - at(y0)) * (y - y0) / double(y1 - y0);
+      const double dip = std::max(0.0, sand - at(y));
+      m0 += dip;
+      m1 += dip * y;
+      m2 += dip * y * y;
+    }
+    return m2 / m0 - (m1 / m0) * (m1 / m0);
+  };
+  const double shift = sharp.camera().intrinsics().fx * 0.4 / 2.0;
+  const double expected = shift * std::sqrt((25.0 - 1.0) / (12.0 * 25.0));
+  const double measured = std::sqrt(dip_variance(f.bands.radiance) - dip_variance(still.bands.radiance));
+  EXPECT_NEAR(measured / expected, 1.0, 0.25) << "smear " << measured << " px, expected " << expected;
+}

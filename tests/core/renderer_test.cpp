@@ -118,3 +118,47 @@ TEST(Renderer, RipplesShadeTheSeabed) {
   };
   EXPECT_GT(roughness(rippled), 3.0 * roughness(flat));
 }
+
+TEST(Renderer, LatticeInScatteringMatchesEveryPixel) {
+  // The light scattered into the rays (here mostly the vehicle lamps' veil)
+  // computed on a lattice (the default: about 80 points across, here every
+  // 2 pixels; and every 4) and interpolated with the rays' lengths, against
+  // every pixel: the cable's and the rock's edges are where neighbours' rays
+  // end at different depths.
+  const auto vol = solve_text(R"(
+domain: {size: [8, 6, 4], origin: [-4, -3, 0], lateral: periodic}
+water: {preset: coastal}
+seabed: {albedo: sand}
+objects: [{type: cable, points: [[-4, -0.3, 0.06], [0, 0.1, 0.06], [4, 0.3, 0.06]], radius: 0.06, albedo: 0.05},
+          {type: rock, center: [0.8, -0.6, 0.3], radius: 0.3, albedo: rock}]
+vehicle: {position: [0, 0, 1.5]}
+lights:
+  - {type: spot, mount: vehicle, offset: [0.4, 0.3, -0.15], aim: [0.2, -0.1, -1], inner_deg: 30, outer_deg: 50, power_w: 20, spectrum: white_led}
+  - {type: spot, mount: vehicle, offset: [0.4, -0.3, -0.15], aim: [0.2, 0.1, -1], inner_deg: 30, outer_deg: 50, power_w: 20, spectrum: white_led}
+solver: {quality: fast, grid: [16, 12, 8]}
+)");
+  const solver::LightField field(vol);
+  const render::Camera camera(render::Intrinsics::from_fov(160, 120, 80.0), true);
+  const render::PixelRays rays(camera);
+  render::Pose pose;
+  pose.position = Eigen::Vector3d(0, 0, 1.5);
+  const render::CameraMount mount{Eigen::Vector3d(0.3, 0, -0.1), 60.0};
+  render::RenderOptions every;
+  every.lattice = 1;
+  const auto exact = render::render_bands(field, pose, rays, mount, every);
+  for (int step : {0, 4}) {
+    render::RenderOptions o;
+    o.lattice = step;
+    const auto f = render::render_bands(field, pose, rays, mount, o);
+    double d = 0.0, n = 0.0, worst = 0.0;
+    for (std::size_t i = 0; i < f.radiance.size(); ++i) {
+      const double a = f.radiance[i], b = exact.radiance[i];
+      d += (a - b) * (a - b);
+      n += b * b;
+      worst = std::max(worst, std::abs(a - b) / b);
+    }
+    EXPECT_LT(std::sqrt(d / n), 2e-3) << "lattice " << step;
+    EXPECT_LT(worst, 0.03) << "lattice " << step;
+    EXPECT_EQ(f.object, exact.object);
+  }
+}

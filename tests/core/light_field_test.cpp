@@ -1,0 +1,181 @@
+#include "murk/core/solver/light_field.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "murk/core/optics/water_iop.h"
+#include "murk/core/scene/scene_loader.h"
+
+using namespace murk;
+
+namespace {
+solver::SolvedVolume solve_text(const std::string& yaml, bool split = true) {
+  const scene::SceneDesc s = scene::load_scene_string(yaml);
+  solver::SolverSettings st = solver::resolve_settings(s);
+  st.split_vehicle_lamps = split;
+  return solver::solve(s, yaml, st);
+}
+
+Eigen::Vector3d dir(double x, double y, double z) { return Eigen::Vector3d(x, y, z).normalized(); }
+
+// The ratio-of-RMS difference between two sets of band values.
+double relative_rms(const std::vector<std::vector<float>>& a, const std::vector<std::vector<float>>& b) {
+  double d = 0.0, n = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t k = 0; k < a[i].size(); ++k) {
+      d += (double(a[i][k]) - double(b[i][k])) * (double(a[i][k]) - double(b[i][k]));
+      n += double(b[i][k]) * double(b[i][k]);
+    }
+  return std::sqrt(d / n);
+}
+}  // namespace
+
+TEST(LightField, VeilMatchesTheSingleScatteringIntegral) {
+  // Two vehicle lamps (a spot and a point) in Petzold-like coastal water with
+  // no seabed: the first scattering along camera rays, against the integral
+  // sum over lamps of b p(mu) I F(cone) e^{-K'(s + r)} / r^2 ds by a
+  // 200000-step midpoint rule with the phase function evaluated exactly.
+  const std::string yaml = R"(
+domain: {size: [12, 12, 8], origin: [-6, -6, 0], bottom: open}
+water: {preset: coastal}
+vehicle: {position: [0.3, -0.2, 4], yaw_deg: 30, pitch_deg: 5}
+lights:
+  - {type: spot, mount: vehicle, offset: [0.4, 0.3, -0.15], aim: [0.3, -0.1, -1], inner_deg: 25, outer_deg: 40, power_w: 20, spectrum: white_led}
+  - {type: point, mount: vehicle, offset: [-0.2, 0, 0.1], power_w: 5}
+solver: {grid: [4, 4, 4], directions: S4, sh_order: 1}
+)";
+  const auto vol = solve_text(yaml);
+  ASSERT_TRUE(vol.vehicle_split);
+  const solver::LightField field(vol);
+  const auto& sc = vol.scene;
+  const optics::WaterIop iop = optics::make_water_iop(sc.water, sc.wavelengths);
+  const Eigen::Vector3d camera = sc.vehicle.position + scene::world_from_vehicle(sc.vehicle) * Eigen::Vector3d(0.3, 0, -0.1);
+  const Eigen::Vector3d rays[] = {dir(0, 0, -1), dir(0.4, 0.1, -1), dir(-0.3, 0.6, -1), dir(1, 0, -0.2),
+                                  dir(0.2, -1, 0.1), dir(-1, -0.2, 0.3)};
+  std::vector<float> out(std::size_t(field.band_stride()));
+  for (const auto& d : rays) {
+    const solver::RayStop stop = field.trace(camera, d);
+    ASSERT_GT(stop.t, 0.5);
+    std::fill(out.begin(), out.end(), 0.0f);
+    field.add_vehicle_veil(camera, d, stop.t, out);
+    for (int k = 0; k < field.bands(); k += 3) {
+      const double kt = vol.bands[k].medium.sigma_t[0];
+      double expected = 0.0;
+      const int n = 200000;
+      const double dt = stop.t / n;
+      for (const auto& l : sc.lights) {
+        const auto& lamp = std::get<scene::LampDesc>(l.light);
+        const Eigen::Vector3d pos = scene::world_position(lamp, sc.vehicle);
+        const Eigen::Vector3d axis = (scene::world_from_vehicle(sc.vehicle) * lamp.direction).normalized();
+        for (int i = 0; i < n; ++i) {
+          const double t = (i + 0.5) * dt;
+          const Eigen::Vector3d to = camera + t * d - pos;
+          const double r = to.norm();
+          const double mu = std::clamp(-to.dot(d) / r, -1.0, 1.0);
+          expected += lamp.falloff(to.dot(axis) / r) * lamp.intensity_w_sr[k] * iop.sigma_s[k] *
+                      iop.phase[k].eval_angle(std::acos(mu)) * std::exp(-kt * (t + r)) / (r * r) * dt;
+        }
+      }
+      ASSERT_GT(expected, 0.0);
+      EXPECT_NEAR(double(out[k]) / expected, 1.0, 2e-3) << "band " << k << " ray " << d.transpose();
+    }
+  }
+}
+
+TEST(LightField, SplitVolumesDoNotCountTheFirstScatteringTwice) {
+  // A vehicle spot 0.3 m from the camera over a seabed, in isotropically
+  // scattering water (which SH order 3 represents exactly, so only the grid
+  // separates the two): the in-scattered light along camera rays from a split
+  // volume (first scattering exact along each ray, higher orders from the
+  // solve) against the same volume solved whole (every order on the grid).
+  // Counting the first scattering twice would add its share, ~60 %, at every
+  // resolution. The difference is instead the grid's error in the first order
+  // near the lamp, where it falls off as 1/r^2 inside a voxel or two: measured
+  // 60, 35, 16, 15 and 8 % on 8, 12, 16, 24 and 32 voxels across.
+  auto scene = [](int n) {
+    return "domain: {size: [4, 4, 3], origin: [-2, -2, 0], lateral: periodic}\n"
+           "spectrum: {bands: [450, 550]}\n"
+           "water: {absorption: 0.15, scattering: 0.4, phase: isotropic}\n"
+           "seabed: {albedo: 0.3}\n"
+           "vehicle: {position: [0.1, 0.05, 1.6]}\n"
+           "lights: [{type: spot, mount: vehicle, offset: [0.3, 0, -0.1], aim: [0.2, 0, -1], inner_deg: 30, "
+           "outer_deg: 45, intensity_w_sr: 5}]\n"
+           "solver: {grid: [" +
+           std::to_string(n) + ", " + std::to_string(n) + ", " + std::to_string(n * 3 / 4) +
+           "], directions: S6, sh_order: 3, tolerance: 1e-5}\n";
+  };
+  auto difference = [&](int n, double& first_share) {
+    const std::string yaml = scene(n);
+    const solver::LightField split(solve_text(yaml, true)), whole(solve_text(yaml, false));
+    const Eigen::Vector3d camera(0.1, 0.05, 1.5);
+    std::vector<std::vector<float>> a, b;
+    double ss = 0.0, all = 0.0;
+    for (int i = -3; i <= 3; ++i)
+      for (int j = -3; j <= 3; ++j) {
+        const Eigen::Vector3d d = dir(0.15 * i, 0.15 * j, -1);
+        const double t = split.trace(camera, d).t;
+        std::vector<float> x(std::size_t(split.band_stride())), y = x, v = x;
+        split.in_scattered(camera, d, t, x);
+        whole.in_scattered(camera, d, t, y);
+        split.add_vehicle_veil(camera, d, t, v);
+        a.push_back(x);
+        b.push_back(y);
+        ss += double(v[0]);
+        all += double(x[0]);
+      }
+    first_share = ss / all;
+    return relative_rms(a, b);
+  };
+  double share8 = 0, share24 = 0;
+  const double d8 = difference(8, share8), d24 = difference(24, share24);
+  EXPECT_GT(share24, 0.4) << "the first scattering is most of the veil";
+  EXPECT_LT(d24, 0.4 * d8) << "8 voxels: " << d8 << ", 24: " << d24;
+  EXPECT_LT(d24, 0.2) << "8 voxels: " << d8 << ", 24: " << d24;
+}
+
+TEST(LightField, MovedVehicleLightMatchesASolveAtTheNewPose) {
+  // In a laterally uniform, periodic slab with nothing on the seabed the light
+  // around the vehicle does not depend on where it is or where it heads: the
+  // vehicle lamps' field moved from one solve must equal a solve at the new
+  // pose. Turning by 90 degrees about the domain's centre maps the grid, the
+  // quadrature and the direct-light rays onto themselves (equal to float
+  // rounding); a shift by whole voxels keeps the lamp's place in its voxel
+  // but changes the boundary patches its direct-light rays aim at (equal to
+  // that sampling, ~0.1 %).
+  auto scene = [](double x, double y, double yaw) {
+    return "domain: {size: [4, 4, 2], origin: [-2, -2, 0], lateral: periodic}\n"
+           "spectrum: {bands: [500]}\n"
+           "water: {preset: coastal}\n"
+           "seabed: {albedo: 0.3}\n"
+           "vehicle: {position: [" +
+           std::to_string(x) + ", " + std::to_string(y) + ", 1.5], yaw_deg: " + std::to_string(yaw) +
+           "}\n"
+           "lights: [{type: spot, mount: vehicle, offset: [0.4, 0.2, -0.1], aim: [0.3, 0.1, -1], inner_deg: 30, "
+           "outer_deg: 45, intensity_w_sr: 5}]\n"
+           "solver: {grid: [8, 8, 4], directions: S4, sh_order: 3, tolerance: 1e-6}\n";
+  };
+  const solver::LightField here(solve_text(scene(0, 0, 0)));
+  auto compare = [&](double x, double y, double yaw, double tolerance) {
+    const auto there = solve_text(scene(x, y, yaw));
+    const solver::LightField moved = here.moved(there.scene.vehicle), solved(there);
+    const Eigen::Vector3d camera = there.scene.vehicle.position + Eigen::Vector3d(0.13, 0.31, -0.1);
+    std::vector<std::vector<float>> a, b, ea, eb;
+    for (const auto& d : {dir(0, 0, -1), dir(0.5, 0.2, -1), dir(-0.4, 0.7, -1), dir(0.9, -0.6, -0.5)}) {
+      const solver::RayStop stop = moved.trace(camera, d);
+      std::vector<float> l(std::size_t(moved.band_stride())), m = l, u = l, v = l;
+      moved.in_scattered(camera, d, stop.t, l);
+      solved.in_scattered(camera, d, stop.t, m);
+      moved.end_radiance(stop, d, u);
+      solved.end_radiance(stop, d, v);
+      a.push_back(l);
+      b.push_back(m);
+      ea.push_back(u);
+      eb.push_back(v);
+    }
+    EXPECT_LT(relative_rms(a, b), tolerance) << "moved by " << x << ", " << y << ", turned " << yaw;
+    EXPECT_LT(relative_rms(ea, eb), tolerance) << "moved by " << x << ", " << y << ", turned " << yaw;
+  };
+  compare(0, 0, 90, 1e-5);
+  compare(1.0, -0.5, 0, 3e-3);
+}
