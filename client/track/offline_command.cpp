@@ -55,9 +55,11 @@ int offline_command(const Args& args) {
   }
   const auto total = evaluation::overall_rate(seqs);
   if (seqs.size() > 1) {
-    std::printf("all %zu sequences: detection rate %s (%d of %d)", seqs.size(),
-                total.detection_rate ? std::to_string(*total.detection_rate).c_str() : "-", total.correct,
-                total.visible);
+    if (total.detection_rate)
+      std::printf("all %zu sequences: detection rate %.3f (%d of %d)", seqs.size(), *total.detection_rate,
+                  total.correct, total.visible);
+    else
+      std::printf("all %zu sequences: detection rate - (no frame with a visible cable)", seqs.size());
     if (total.false_alarm_rate) std::printf(", false-alarm rate %.3f (%d of %d)", *total.false_alarm_rate, total.false_alarms, total.absent);
     std::printf("\n");
   }

@@ -165,11 +165,15 @@ bool fit_quadratic(const std::vector<double>& t, const std::vector<double>& u, c
 
 // Follows the band station by station (every 6 px: the centre between its
 // two edges, from a cross profile averaged over 4 px along it) and fits the
-// centreline offset a + b t + c t^2 to those centres, twice, dropping
-// stations off the fit. The tangent at t = 0 becomes the line; the bend is
-// limited to max_bend (CableCurve::bend).
-void fit_centreline(const WorkingImage& w, CableHypothesis& h, double t0, double t1, double max_bend) {
-  for (int pass = 0; pass < 2; ++pass) {
+// centreline offset a + b t + c t^2 to those centres, dropping stations off
+// the fit. Each pass looks for the edges near the last fit, so a bent cable
+// is followed further out pass by pass, until no more stations join. The
+// tangent at t = 0 becomes the line; the bend is limited to max_bend
+// (CableCurve::bend).
+void fit_centreline(const WorkingImage& w, CableHypothesis& h, double t0, double t1, double max_bend,
+                    double min_step) {
+  std::size_t followed = 0;
+  for (int pass = 0; pass < 6; ++pass) {
     const CableCurve curve = h.curve();
     const double reach = std::max(2.0, 0.25 * h.width);
     const int half = int(std::ceil((0.5 * h.width + reach + 1.0) / kProfileStep));
@@ -191,10 +195,23 @@ void fit_centreline(const WorkingImage& w, CableHypothesis& h, double t0, double
       if (!lo || !hi) continue;
       const double wk = (*hi - *lo) * kProfileStep;
       if (wk < 0.6 * h.width || wk > 1.5 * h.width) continue;
+      // The steepest steps are edges only if the band between them stands out
+      // from both sides (Weber, as measure_band): elsewhere they are noise.
+      auto at = [&](double offset) { return profile[std::size_t(std::clamp(int(std::lround(offset)), -half, half) + half)]; };
+      const double mid = 0.5 * (*lo + *hi), quarter = 0.25 * (*hi - *lo);
+      const double in = h.dark ? std::max({at(mid - quarter), at(mid), at(mid + quarter)})
+                               : std::min({at(mid - quarter), at(mid), at(mid + quarter)});
+      const double gap = std::max(2.0, 0.25 * wk) / kProfileStep;
+      const double left = at(*lo - gap), right = at(*hi + gap);
+      const double step = (h.dark ? std::min(left, right) - in : in - std::max(left, right)) / std::max({left, right, 1e-9});
+      if (step < min_step) continue;
+
       ts.push_back(t);
       us.push_back(h.bend * t * t + 0.5 * (*lo + *hi) * kProfileStep);  // offset from the line
       widths.push_back(wk);
     }
+    if (pass > 0 && ts.size() <= followed) return;  // no further than the last pass
+    followed = ts.size();
     std::vector<bool> keep(ts.size(), true);
     const double scale = std::max(1.0, 0.5 * (t1 - t0));
     cv::Vec3d abc;
@@ -236,7 +253,8 @@ std::vector<CableHypothesis> find_hypotheses(const std::vector<Segment>& segment
     h.evidence = measure_band(w, h.curve(), h.width, h.dark, p.band_contrast, p.texture_scale);
     if (h.evidence.support < 0.5 * p.track_support) return;
     // Worth following along its whole length.
-    fit_centreline(w, h, h.evidence.t0, h.evidence.t1, max_bend);
+    fit_centreline(w, h, h.evidence.t0, h.evidence.t1, max_bend,
+                   p.band_contrast * w.texture(p.texture_scale * h.width));
     if (h.width < min_width || h.width > max_width) return;
     h.evidence = measure_band(w, h.curve(), h.width, h.dark, p.band_contrast, p.texture_scale);
     if (h.evidence.support > 0) found.push_back(h);

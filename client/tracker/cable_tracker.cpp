@@ -112,7 +112,9 @@ Detection CableTracker::process(const cv::Mat& image, const CameraIntrinsics& k,
     d.contrast = measured->evidence.contrast;
     d.confidence = d.support * (1.0 - std::exp(-d.contrast / p_.cable.min_contrast));
     last_confidence_ = d.confidence;
-    last_bend_ = measured->bend;
+    // The bend is along its line's normal; the filter may hold the same line
+    // the other way round (theta + pi, normal reversed).
+    last_bend_ = measured->line.normal().dot(filter_->line().normal()) < 0 ? -measured->bend : measured->bend;
   } else {
     d.held = true;
     d.confidence = last_confidence_ * std::exp(-(t - last_measured_t_) / std::max(p_.track.max_coast_s, 1e-6));

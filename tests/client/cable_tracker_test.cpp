@@ -94,6 +94,26 @@ TEST(CableTracker, FindsALowContrastCableInDimWater) {
   }
 }
 
+TEST(CableTracker, FollowsABentCable) {
+  // Seen from high up, a snaking cable bows across the frame: here by 8 % of
+  // the width over half of it, either way, at any heading. A straight line
+  // through it is 5 degrees or more off at the ends.
+  for (std::uint64_t seed = 71; seed <= 76; ++seed) {
+    Case c = random_case(seed, seed % 2 == 0);
+    c.cable.line.rho *= 0.3;  // the bow stays in the frame
+    c.cable.bend = (seed % 3 == 0 ? -1.0 : 1.0) * 4.0 * 0.08 / c.scene.width;
+    tracker::CableTracker tracker;
+    for (int i = 0; i < 3; ++i) {  // a few frames: the bend must survive the track's filtering
+      const auto f = synthetic::draw_frame(c.scene, c.cable, i, 0.1 * i);
+      const auto d = tracker.process(f.image, f.truth.intrinsics, 0.1 * i);
+      ASSERT_TRUE(d.detected) << describe(c) << " frame " << i;
+      const auto m = evaluation::match_frame(f.truth, d.centreline, {});
+      EXPECT_TRUE(m.correct) << describe(c) << " frame " << i << ": offset " << m.offset_px << " angle " << m.angle_deg;
+      EXPECT_LT(m.offset_px, 0.02 * c.scene.width) << describe(c) << " frame " << i;
+    }
+  }
+}
+
 TEST(CableTracker, ReadsSixteenBitGrayFrames) {
   Case c = random_case(41, true);
   auto f = synthetic::draw_frame(c.scene, c.cable, 0, 0.0);
@@ -127,7 +147,7 @@ TEST(CableTracker, HoldsTheTrackThroughAShortGap) {
       ++held;
       // The prediction stays on the hidden cable.
       evaluation::FrameTruth hidden = f.truth;
-      hidden.centreline = {synthetic::truth_centreline(f.truth.intrinsics, cable.line)};
+      hidden.centreline = {synthetic::truth_centreline(f.truth.intrinsics, {cable.line, 0.0})};
       hidden.cable_visible = true;
       const auto m = evaluation::match_frame(hidden, d.centreline, {});
       EXPECT_TRUE(m.correct) << "frame " << i << ": offset " << m.offset_px << " angle " << m.angle_deg;

@@ -11,7 +11,7 @@ namespace {
 tracker::Detection detection_at(const tracker::CameraIntrinsics& k, const tracker::CableLine& line, bool found) {
   tracker::Detection d;
   d.detected = found;
-  if (found) d.centreline = synthetic::truth_centreline(k, line);
+  if (found) d.centreline = synthetic::truth_centreline(k, {line, 0.0});
   return d;
 }
 

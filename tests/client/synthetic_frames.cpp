@@ -18,14 +18,15 @@ tracker::CameraIntrinsics intrinsics_of(const SceneLook& s) {
   return k;
 }
 
-std::vector<cv::Point2d> truth_centreline(const tracker::CameraIntrinsics& k, const tracker::CableLine& line) {
+std::vector<cv::Point2d> truth_centreline(const tracker::CameraIntrinsics& k, const tracker::CableCurve& curve) {
+  const tracker::CableLine& line = curve.line;
   // Sample generously in undistorted pixels, keep what lands in the frame.
   const double reach = 2.0 * (k.width + k.height);
   const auto span = line.clip(k.cx - reach, k.cy - reach, k.cx + reach, k.cy + reach);
   if (!span) return {};
   std::vector<cv::Point2d> run;
-  const auto dense = tracker::distort_pixels(k, line.sample(span->first, span->second, 4000));
-  const auto und = line.sample(span->first, span->second, 4000);
+  const auto und = curve.sample(span->first, span->second, 4000);
+  const auto dense = tracker::distort_pixels(k, und);
   for (std::size_t i = 0; i < dense.size(); ++i) {
     const auto& p = dense[i];
     // Far outside the frame a strongly distorted lens folds back; keep to the
@@ -61,7 +62,10 @@ SyntheticFrame draw_frame(const SceneLook& s, const std::optional<CableLook>& ca
       double v = s.brightness * ((1 - s.vignetting) + s.vignetting * c4);
       v *= 1.0 + s.ripple_amplitude * std::sin(ripple_k * u.dot(ripple_dir) + 0.3 * std::sin(0.02 * u.y));
       if (cable) {
-        const double d = std::abs(cable->line.signed_distance(u));
+        // Distance to the bent centreline: the offset from the curve along
+        // the line's normal, foreshortened by the curve's slope.
+        const double t_along = cable->line.along(u), slope = 2.0 * cable->bend * t_along;
+        const double d = std::abs(cable->line.signed_distance(u) - cable->bend * t_along * t_along) / std::sqrt(1 + slope * slope);
         const double cover = std::clamp(0.5 * cable->width_px - d + 0.5, 0.0, 1.0);  // 1 px anti-aliasing
         v *= 1.0 - cable->contrast * cover;
       }
@@ -77,7 +81,7 @@ SyntheticFrame draw_frame(const SceneLook& s, const std::optional<CableLook>& ca
   f.truth.t = t;
   f.truth.intrinsics = k;
   if (cable) {
-    auto run = truth_centreline(k, cable->line);
+    auto run = truth_centreline(k, {cable->line, cable->bend});
     if (run.size() >= 2) f.truth.centreline.push_back(std::move(run));
   }
   f.truth.cable_visible = !f.truth.centreline.empty();

@@ -29,6 +29,7 @@ struct SceneLook {
 
 struct CableLook {
   tracker::CableLine line;      // undistorted pixels, origin at the principal point
+  double bend = 0.0;            // tracker::CableCurve::bend: a gently bent cable
   double width_px = 12.0;
   double contrast = 0.5;        // the band is (1 - contrast) x the seabed; negative: brighter
 };
@@ -43,7 +44,7 @@ tracker::CameraIntrinsics intrinsics_of(const SceneLook& s);
 // cable: nullopt for a cable-free frame (or a buried cable: drawn nowhere).
 SyntheticFrame draw_frame(const SceneLook& s, const std::optional<CableLook>& cable, int index, double t);
 
-// The truth a frame would state for `line` if the cable were visible.
-std::vector<cv::Point2d> truth_centreline(const tracker::CameraIntrinsics& k, const tracker::CableLine& line);
+// The truth a frame would state for the centreline if the cable were visible.
+std::vector<cv::Point2d> truth_centreline(const tracker::CameraIntrinsics& k, const tracker::CableCurve& centreline);
 
 }  // namespace murk::synthetic
