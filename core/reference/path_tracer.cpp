@@ -10,15 +10,6 @@
 namespace murk::reference {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-
-// A uniform direction on the sphere.
-Vec3 uniform_direction(Rng& rng) {
-  const double z = 1.0 - 2.0 * rng.uniform();
-  const double s = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = 2.0 * kPi * rng.uniform();
-  return {s * std::cos(phi), s * std::sin(phi), z};
-}
-
 Estimate finish(const std::vector<std::vector<double>>& batch_means) {
   Estimate e;
   const std::size_t nb = batch_means.front().size();
@@ -48,18 +39,25 @@ ReferenceProbe reference_probe(const scene::SceneDesc& scene, const Eigen::Vecto
   const int batches = std::max(2, options.batches);
   const long long per_batch = std::max<long long>(1, options.paths / batches);
   const std::size_t nd = directions.size();
-  // [batch][quantity][band]: quantity 0..2 = E_d, E_u, E_0, then each direction.
+  // [batch][quantity][band]: quantity 0..2 = E_d, E_u, E_0, then each
+  // direction, then the direct part of E_0.
+  const std::size_t q_direct = 3 + nd;
   std::vector<std::vector<std::vector<double>>> sums(
       static_cast<std::size_t>(batches),
-      std::vector<std::vector<double>>(3 + nd, std::vector<double>(nb, 0.0)));
+      std::vector<std::vector<double>>(4 + nd, std::vector<double>(nb, 0.0)));
+  // The direct beams are exact in homogeneous and layered water (every
+  // periodic copy of a lamp summed); through a plume their transmittance is a
+  // ratio-tracking estimate, so each batch averages its own few.
+  const int direct_samples = tracer.random_transmittance() ? 16 : 1;
   parallel_for(batches, options.threads, [&](int bt) {
     auto& s = sums[static_cast<std::size_t>(bt)];
     for (int k = 0; k < nb; ++k) {
       Rng rng(stream_seed(options.seed, std::uint64_t(bt), std::uint64_t(k)));
       for (long long i = 0; i < per_batch; ++i) {
-        // A uniform direction on the sphere; the light comes from it.
-        const Vec3 from = uniform_direction(rng);
-        const double l = tracer.trace(k, point, from, rng, options.max_depth) * 4.0 * kPi;
+        // A direction the light comes from: half uniform, half toward the lights.
+        const Vec3 from = tracer.sample_first_direction(k, point, rng);
+        const double l =
+            tracer.trace(k, point, from, rng, options.max_depth) / tracer.first_direction_density(k, point, from);
         s[2][k] += l;
         if (from.z() > 0)
           s[0][k] += l * from.z();
@@ -69,6 +67,16 @@ ReferenceProbe reference_probe(const scene::SceneDesc& scene, const Eigen::Vecto
           s[3 + d][k] += tracer.trace(k, point, directions[d].normalized(), rng, options.max_depth);
       }
       for (auto& q : s) q[k] /= double(per_batch);
+      for (int j = 0; j < direct_samples; ++j)
+        tracer.each_beam_all_copies(k, point, rng, [&](const Vec3& d, double e) {
+          e /= direct_samples;
+          s[q_direct][k] += e;
+          s[2][k] += e;
+          if (d.z() < 0)
+            s[0][k] -= e * d.z();
+          else
+            s[1][k] += e * d.z();
+        });
     }
   });
 
@@ -83,19 +91,7 @@ ReferenceProbe reference_probe(const scene::SceneDesc& scene, const Eigen::Vecto
   r.e_up = quantity(1);
   r.e_scalar = quantity(2);
   for (std::size_t d = 0; d < nd; ++d) r.radiance.push_back(quantity(3 + d));
-  // The direct beams, exactly (no randomness for homogeneous and layered water;
-  // every periodic copy of a lamp summed).
-  r.direct_scalar.assign(static_cast<std::size_t>(nb), 0.0);
-  Rng rng(options.seed ^ 0xabcdefULL);
-  for (int k = 0; k < nb; ++k)
-    tracer.each_beam_all_copies(k, point, rng, [&](const Vec3& d, double e) {
-      r.direct_scalar[k] += e;
-      r.e_scalar.mean[k] += e;
-      if (d.z() < 0)
-        r.e_down.mean[k] -= e * d.z();
-      else
-        r.e_up.mean[k] += e * d.z();
-    });
+  r.direct_scalar = quantity(q_direct).mean;
   return r;
 }
 

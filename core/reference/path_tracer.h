@@ -30,7 +30,8 @@ struct Estimate {
 
 struct ReferenceProbe {
   Eigen::Vector3d point;
-  // Totals including the direct beams (computed exactly, as they are deltas).
+  // Totals including the direct beams (deltas, added per batch: exact, or
+  // through a plume a ratio-tracking estimate whose spread the errors include).
   Estimate e_down, e_up, e_scalar;
   std::vector<double> direct_scalar;
   std::vector<Estimate> radiance;  // per requested direction: arriving from it, diffuse only

@@ -20,6 +20,13 @@ std::uint64_t mix(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+// The angle between unit vectors, at least 1e-9 rad: sampled directions
+// closer to their axis than doubles resolve come out on it, where a
+// power-law forward peak is infinite; its density is read just off it.
+double angle_between(const Vec3& a, const Vec3& b) {
+  return std::max(1e-9, std::atan2(a.cross(b).norm(), a.dot(b)));
+}
+
 // A direction at angle acos(mu) from `axis`, azimuth uniform.
 Vec3 around(const Vec3& axis, double mu, double u) {
   const Vec3 a = std::abs(axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
@@ -45,6 +52,26 @@ AngleSampler::AngleSampler(const optics::PhaseFunction& phase) {
     const double mid = i == 1 ? 0.5 * theta_[1] : std::sqrt(theta_[i - 1] * theta_[i]);
     cdf_[i] = cdf_[i - 1] + phase.eval_angle(mid) * (theta_[i] - theta_[i - 1]);
   }
+  // P(alpha) = cdf(pi) - cdf(alpha), integrated by trapezoids over each bin.
+  glow_cdf_.assign(theta_.size(), 0.0);
+  for (std::size_t i = 1; i < theta_.size(); ++i)
+    glow_cdf_[i] = glow_cdf_[i - 1] +
+                   0.5 * ((cdf_.back() - cdf_[i - 1]) + (cdf_.back() - cdf_[i])) * (theta_[i] - theta_[i - 1]);
+}
+
+double AngleSampler::sample_glow(double u) const {
+  const double c = u * glow_cdf_.back();
+  const auto it = std::upper_bound(glow_cdf_.begin(), glow_cdf_.end(), c);
+  const std::size_t i =
+      std::clamp<std::size_t>(static_cast<std::size_t>(it - glow_cdf_.begin()), 1, glow_cdf_.size() - 1);
+  const double mass = glow_cdf_[i] - glow_cdf_[i - 1];
+  const double f = mass > 0.0 ? (c - glow_cdf_[i - 1]) / mass : 0.0;
+  return std::clamp(theta_[i - 1] + f * (theta_[i] - theta_[i - 1]), 0.0, kPi);
+}
+
+double AngleSampler::glow_density(double alpha) const {
+  const std::size_t i = bin(alpha);
+  return (glow_cdf_[i] - glow_cdf_[i - 1]) / (theta_[i] - theta_[i - 1]) / glow_cdf_.back();
 }
 
 std::size_t AngleSampler::bin(double theta) const {
@@ -250,23 +277,90 @@ double Tracer::lamp_in_scattering(const BandWater& w, const Vec3& p, const Vec3&
   return total;
 }
 
-Vec3 Tracer::sample_toward_lamps(const Vec3& y, Rng& rng) const {
+double Tracer::segment_end(const Vec3& p, const Vec3& dir, int& exit_axis, std::optional<scene::Hit>& hit) const {
+  // Distance to the boundary faces (sides only when open), or to the first object.
+  double t_exit = std::numeric_limits<double>::infinity();
+  exit_axis = -1;
+  for (int a = 0; a < 3; ++a) {
+    if (a < 2 && periodic()) continue;
+    if (dir[a] > 0) {
+      const double t = (hi_[a] - p[a]) / dir[a];
+      if (t < t_exit) t_exit = t, exit_axis = a;
+    } else if (dir[a] < 0) {
+      const double t = (lo_[a] - p[a]) / dir[a];
+      if (t < t_exit) t_exit = t, exit_axis = a;
+    }
+  }
+  t_exit = std::max(t_exit, 0.0);
+  hit.reset();
+  if (!objects_.empty()) hit = objects_.intersect(p, dir, 1e-9, t_exit);
+  return hit ? hit->t : t_exit;
+}
+
+Vec3 Tracer::sample_guided(int band, const Vec3& y, const Vec3& natural, double guide, Rng& rng) const {
+  const double u = rng.uniform();
+  if (u >= guide) return natural;
+  if (!lamps_.empty() && (!sun_ || u < 0.5 * guide)) return sample_toward_lamps(band, y, rng);
+  return around(-sun_w_.direction, water_[static_cast<std::size_t>(band)].base.phase.sample_mu(rng.uniform()),
+                rng.uniform());
+}
+
+double Tracer::mixture_density(int band, const Vec3& y, const Vec3& dir, double natural, double guide) const {
+  const double each = guide / double(int(!lamps_.empty()) + int(sun_ != nullptr));
+  double q = (1.0 - guide) * natural;
+  if (!lamps_.empty()) q += each * toward_lamps_density(band, y, dir);
+  if (sun_) q += each * toward_sun_density(band, dir);
+  return q;
+}
+
+Vec3 Tracer::sample_toward_lamps(int band, const Vec3& y, Rng& rng) const {
   const auto j =
       std::min(lamps_.size() - 1, static_cast<std::size_t>(rng.uniform() * double(lamps_.size())));
   const Vec3 to = lamps_[j].pos - y;
   const Vec3 axis = to.squaredNorm() > 0.0 ? Vec3(to.normalized()) : Vec3::UnitZ();
-  return around(axis, std::cos(kPi * rng.uniform()), rng.uniform());
+  const AngleSampler& glow = water_[static_cast<std::size_t>(band)].angles.front();
+  return around(axis, std::cos(glow.sample_glow(rng.uniform())), rng.uniform());
 }
 
-double Tracer::toward_lamps_density(const Vec3& y, const Vec3& dir) const {
+Vec3 Tracer::sample_first_direction(int band, const Vec3& y, Rng& rng) const {
+  const bool lamps = !lamps_.empty(), sun = sun_ != nullptr;
+  const double u = rng.uniform();
+  if (!(lamps || sun) || u < 0.5) {
+    const double z = 1.0 - 2.0 * rng.uniform();
+    return around(Vec3::UnitZ(), z, rng.uniform());
+  }
+  if (lamps && (!sun || u < 0.75)) return sample_toward_lamps(band, y, rng);
+  return around(-sun_w_.direction, water_[static_cast<std::size_t>(band)].base.phase.sample_mu(rng.uniform()),
+                rng.uniform());
+}
+
+double Tracer::first_direction_density(int band, const Vec3& y, const Vec3& dir) const {
+  const bool lamps = !lamps_.empty(), sun = sun_ != nullptr;
+  const double uniform = 1.0 / (4.0 * kPi);
+  if (!(lamps || sun)) return uniform;
+  const double guide = 0.5 / double(int(lamps) + int(sun));
+  double q = 0.5 * uniform;
+  if (lamps) q += guide * toward_lamps_density(band, y, dir);
+  if (sun) q += guide * toward_sun_density(band, dir);
+  return q;
+}
+
+double Tracer::toward_lamps_density(int band, const Vec3& y, const Vec3& dir) const {
+  const AngleSampler& glow = water_[static_cast<std::size_t>(band)].angles.front();
   double q = 0.0;
   for (const auto& lamp : lamps_) {
     const Vec3 to = lamp.pos - y;
     const double n = to.norm();
-    const double sin_a = n > 0.0 ? std::max(1e-12, to.cross(dir).norm() / n) : 1.0;
-    q += 1.0 / (2.0 * kPi * kPi * sin_a);
+    if (!(n > 0.0)) continue;
+    const double alpha = std::atan2(to.cross(dir).norm(), to.dot(dir));
+    q += glow.glow_density(alpha) / (2.0 * kPi * std::max(1e-12, std::sin(alpha)));
   }
   return q / double(lamps_.size());
+}
+
+double Tracer::toward_sun_density(int band, const Vec3& dir) const {
+  const Vec3 from = -sun_w_.direction;
+  return water_[static_cast<std::size_t>(band)].base.phase.eval_angle(angle_between(from, dir));
 }
 
 Tracer::End Tracer::end_of(int band, const Vec3& p, const Vec3& dir, double t_end,
@@ -297,23 +391,9 @@ double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const 
   const BandWater& w = water_[static_cast<std::size_t>(band)];
   double beta = 1.0, total = 0.0;
   for (int depth = 0; depth < max_depth; ++depth) {
-    // Distance to the boundary faces (sides only when open).
-    double t_exit = std::numeric_limits<double>::infinity();
     int exit_axis = -1;
-    for (int a = 0; a < 3; ++a) {
-      if (a < 2 && periodic()) continue;
-      if (dir[a] > 0) {
-        const double t = (hi_[a] - p[a]) / dir[a];
-        if (t < t_exit) t_exit = t, exit_axis = a;
-      } else if (dir[a] < 0) {
-        const double t = (lo_[a] - p[a]) / dir[a];
-        if (t < t_exit) t_exit = t, exit_axis = a;
-      }
-    }
-    t_exit = std::max(t_exit, 0.0);
     std::optional<scene::Hit> hit;
-    if (!objects_.empty()) hit = objects_.intersect(p, dir, 1e-9, t_exit);
-    const double t_surface = hit ? hit->t : t_exit;
+    const double t_surface = segment_end(p, dir, exit_axis, hit);
     if (!lamps_.empty()) total += beta * lamp_in_scattering(w, p, dir, t_surface, rng);
     // What the segment ends on shows its direct light (a lit surface, the
     // sky) with the segment's transmittance: its expected value, rather than
@@ -351,15 +431,12 @@ double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const 
       const optics::PhaseFunction& phase = mineral ? w.mineral : w.part_at(y.z()).phase;
       // The lamps' light scattered here is counted along the segment above.
       sun_beam(band, y, rng,
-               [&](const Vec3& d, double e) { total += beta * e * phase.eval(-d.dot(dir)); });
-      Vec3 next;
-      if (lamps_.empty() || rng.uniform() < 0.5)
-        next = around(dir, phase.sample_mu(rng.uniform()), rng.uniform());
-      else
-        next = sample_toward_lamps(y, rng);
-      if (!lamps_.empty()) {
-        const double p_next = phase.eval_angle(std::atan2(next.cross(dir).norm(), next.dot(dir)));
-        beta *= p_next / (0.5 * p_next + 0.5 * toward_lamps_density(y, next));
+               [&](const Vec3& d, double e) { total += beta * e * phase.eval_angle(angle_between(d, -dir)); });
+      const double guide = guide_share(depth);
+      const Vec3 next = sample_guided(band, y, around(dir, phase.sample_mu(rng.uniform()), rng.uniform()), guide, rng);
+      if (guide > 0.0) {
+        const double p_next = phase.eval_angle(angle_between(next, dir));
+        beta *= p_next / mixture_density(band, y, next, p_next, guide);
       }
       dir = next;
       p = y;
@@ -378,15 +455,12 @@ double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const 
       // A Lambertian surface (its direct light is counted above): a bounce,
       // cosine-weighted or toward the lamps.
       beta *= end.albedo;
-      if (lamps_.empty() || rng.uniform() < 0.5)
-        dir = around(end.normal, std::sqrt(rng.uniform()), rng.uniform());
-      else
-        dir = sample_toward_lamps(end.q, rng);
+      const double guide = guide_share(depth);
+      dir = sample_guided(band, end.q, around(end.normal, std::sqrt(rng.uniform()), rng.uniform()), guide, rng);
       const double cosine = dir.dot(end.normal);
       if (cosine <= 0.0 || (end.kind == End::seabed && dir.z() <= 0.0))
         return total;  // into the surface
-      if (!lamps_.empty())
-        beta *= cosine / kPi / (0.5 * cosine / kPi + 0.5 * toward_lamps_density(end.q, dir));
+      if (guide > 0.0) beta *= cosine / kPi / mixture_density(band, end.q, dir, cosine / kPi, guide);
       p = end.q;
       if (end.kind == End::seabed) p.z() = std::max(p.z(), lo_.z() + 1e-7);
     }

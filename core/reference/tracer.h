@@ -59,10 +59,19 @@ class AngleSampler {
   // An angle in [lo, hi] with density proportional to the table; its density there.
   double sample(double lo, double hi, double u) const;
   double density(double theta, double lo, double hi) const;
+  // The glow of a lamp's light scattered once, seen from afar: the radiance
+  // arriving from a direction at angle alpha from the lamp goes as
+  // P(alpha) / sin(alpha), P(alpha) = integral_alpha^pi p(theta) dtheta. An
+  // angle alpha in [0, pi] drawn in proportion to P(alpha), and its density per
+  // radian: a sampling density per steradian proportional to the glow, which a
+  // uniform alpha is not when p is forward peaked (the weights grow without
+  // bound toward the lamp, and the variance with them).
+  double sample_glow(double u) const;
+  double glow_density(double alpha) const;
 
  private:
   std::size_t bin(double theta) const;
-  std::vector<double> theta_, cdf_;
+  std::vector<double> theta_, cdf_, glow_cdf_;
 };
 
 // The water of one band everywhere: z-layers over a base, plus plume minerals.
@@ -109,6 +118,8 @@ class Tracer {
   explicit Tracer(const scene::SceneDesc& scene);  // the scene's own vehicle pose
 
   int bands() const { return static_cast<int>(water_.size()); }
+  // Transmittance is estimated (ratio tracking through a plume), not exact.
+  bool random_transmittance() const { return !water_.empty() && water_.front().plume != nullptr; }
   bool inside(const Vec3& p) const;
   // One sample of the diffuse radiance arriving at p from direction `from`
   // (unit, pointing away from p); direct beams are deltas and not included.
@@ -122,6 +133,12 @@ class Tracer {
   // for a probe's direct part, which is computed once, not per path.
   template <class F>
   void each_beam_all_copies(int band, const Vec3& y, Rng& rng, F&& f) const;
+  // A probe's first direction at y: half uniform over the sphere, half toward
+  // the lights (a lamp's glow, the sun's halo; see sample_toward_lamps), so
+  // that the peaks of the diffuse radiance there are sampled where they are;
+  // and its density per steradian.
+  Vec3 sample_first_direction(int band, const Vec3& y, Rng& rng) const;
+  double first_direction_density(int band, const Vec3& y, const Vec3& dir) const;
 
  private:
   struct Lamp {
@@ -139,13 +156,33 @@ class Tracer {
   // collisions does not: its variance diverges there).
   double lamp_in_scattering(const BandWater& w, const Vec3& p, const Vec3& dir, double t_max,
                             Rng& rng) const;
-  // Lamp-guided directions from y: toward a lamp (uniform among them), at an
-  // angle alpha from it drawn uniformly in [0, pi]. Their density per
-  // steradian, 1 / (2 pi^2 sin alpha), follows the 1/distance glow of light
-  // scattered next to a point lamp, which phase or cosine sampling alone meets
-  // with unbounded variance; mixed half and half with those (one-sample MIS).
-  Vec3 sample_toward_lamps(const Vec3& y, Rng& rng) const;
-  double toward_lamps_density(const Vec3& y, const Vec3& dir) const;
+  // Light-guided directions, mixed with phase or cosine sampling (`natural`)
+  // by one-sample MIS: a share `guide` of the bounces goes toward the lights,
+  // split between the lamps and the sun. Toward the lamps: toward one (uniform
+  // among them) at an angle alpha drawn by the base water's glow density
+  // (AngleSampler::sample_glow), which follows the glow of light scattered
+  // next to a lamp; phase or cosine sampling alone meets it with unbounded
+  // variance. Toward the sun: around the direction it comes from, by the base
+  // water's phase function, following the forward-peaked halo that the sun's
+  // next events at collisions see. Guided only for the first bounces
+  // (guide_share): each phase-sampled bounce of a mixture weighs up to
+  // 1 / (1 - guide), which over the tens of collisions of thick, bright water
+  // grows the variance geometrically, while the glow matters most to the
+  // light seen after a bounce or two.
+  static constexpr int kGuidedBounces = 3;
+  static constexpr double kLaterGuide = 0.1;
+  double guide_share(int depth) const {
+    if (lamps_.empty() && !sun_) return 0.0;
+    return depth < kGuidedBounces ? 0.5 : kLaterGuide;
+  }
+  Vec3 sample_guided(int band, const Vec3& y, const Vec3& natural, double guide, Rng& rng) const;
+  double mixture_density(int band, const Vec3& y, const Vec3& dir, double natural, double guide) const;
+  Vec3 sample_toward_lamps(int band, const Vec3& y, Rng& rng) const;
+  // Where the segment from p along dir ends: the first object (hit) or the
+  // box's face (exit_axis; open sides only), at the returned distance.
+  double segment_end(const Vec3& p, const Vec3& dir, int& exit_axis, std::optional<scene::Hit>& hit) const;
+  double toward_lamps_density(int band, const Vec3& y, const Vec3& dir) const;
+  double toward_sun_density(int band, const Vec3& dir) const;
   // Where a path segment ends: a Lambertian surface (object or seabed, with
   // its shading normal and the point next events leave from), the top, or
   // nowhere (out through an open side or bottom).

@@ -64,6 +64,37 @@ lights: [{type: point, position: [0.1, -0.2, 2.5], power_w: 10}]
   }
 }
 
+TEST(PathTracer, SeedsAgreeWithinTheirErrorsThroughAPlume) {
+  // Through a plume the direct beam's transmittance is a ratio-tracking
+  // estimate: its spread must be in the standard error (drawn once, it was
+  // not, and seeds disagreed by 20 % with 0.3 % errors).
+  const auto s = scene::load_scene_string(R"(
+domain: {size: [4, 4, 3], origin: [-2, -2, 0]}
+spectrum: {bands: [550]}
+water:
+  bio_optical: {chlorophyll: 1.0, minerals: 0.5}
+  plume: {shape: ellipsoid, profile: gaussian, center: [0.5, 0, 0.3], radii: [1.0, 0.8, 0.4], concentration: 5}
+seabed: {albedo: mud}
+lights: [{type: point, position: [0, 0, 2.5], power_w: 20}]
+)");
+  reference::ReferenceOptions o;
+  o.paths = 20000;
+  double chi2 = 0.0;
+  const std::uint64_t seeds[] = {1, 2, 3, 4};
+  std::vector<reference::ReferenceProbe> r;
+  for (auto seed : seeds) {
+    o.seed = seed;
+    r.push_back(reference::reference_probe(s, Eigen::Vector3d(0.6, 0.1, 0.9), {}, o));
+  }
+  for (std::size_t i = 1; i < r.size(); ++i) {
+    const double d = r[i].e_scalar.mean[0] - r[0].e_scalar.mean[0];
+    const double se2 = std::pow(r[i].e_scalar.stderr_[0], 2) + std::pow(r[0].e_scalar.stderr_[0], 2);
+    chi2 += d * d / se2;
+  }
+  EXPECT_LT(chi2 / 3.0, 4.0) << "E_0 " << r[0].e_scalar.mean[0] << " +- " << r[0].e_scalar.stderr_[0] << ", "
+                            << r[1].e_scalar.mean[0] << ", " << r[2].e_scalar.mean[0] << ", " << r[3].e_scalar.mean[0];
+}
+
 TEST(PathTracer, IsSeededAndIndependentOfThreads) {
   const auto s = scene::load_scene_string(kSmallCoastal);
   reference::ReferenceOptions o;

@@ -111,6 +111,27 @@ TEST(ReferenceFrame, StandardErrorsAreHonest) {
   EXPECT_NEAR(chi2 / double(a.radiance.size()), 1.0, 0.35);
 }
 
+TEST(ReferenceFrame, StandardErrorsAreHonestInForwardPeakedWater) {
+  // The same in Petzold's coastal water, whose forward peak makes the glow
+  // around the lamp the hard part (light-guided bounces, tracer.h).
+  const auto s = scene::load_scene_string(lamp_over_seabed("{preset: coastal}"));
+  const render::Camera camera(render::Intrinsics::from_fov(16, 12, 60.0));
+  reference::FrameOptions o;
+  o.paths_per_pixel = 256;
+  const auto a = reference::reference_frame(s, tilted_pose(), camera, {}, o);
+  o.seed = 7;
+  const auto b = reference::reference_frame(s, tilted_pose(), camera, {}, o);
+  double chi2 = 0.0;
+  for (std::size_t i = 0; i < a.radiance.size(); ++i) {
+    const double se2 =
+        double(a.stderr_[i]) * double(a.stderr_[i]) + double(b.stderr_[i]) * double(b.stderr_[i]);
+    ASSERT_GT(se2, 0.0);
+    chi2 += std::pow(double(a.radiance[i]) - double(b.radiance[i]), 2) / se2;
+  }
+  EXPECT_NEAR(chi2 / double(a.radiance.size()), 1.0, 0.35);
+  EXPECT_LT(a.relative_stderr(), 0.05) << "per path: " << a.relative_stderr() * 16.0;
+}
+
 TEST(ReferenceFrame, IsSeededAndIndependentOfThreads) {
   const auto s = scene::load_scene_string(lamp_over_seabed("{preset: coastal}"));
   const render::Camera camera(render::Intrinsics::from_fov(12, 8, 60.0));
