@@ -9,22 +9,38 @@
 #include "murk/core/scene/diagnostics.h"
 
 namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(const murk::track::Args&);
+  const char* help;  // arguments, then what it does
+};
+
+// The usage text is made from this table, so the two cannot disagree.
+const Command commands[] = {
+    {"offline", murk::track::offline_command,
+     "DIR... [--params P.yaml] [-o REPORT_DIR] [--worst N]\n"
+     "evaluate folders of frames with their ground truth (murk render's output; an optional\n"
+     "labels.yaml per folder), print the detection rate and write the report"},
+    {"campaign", murk::track::campaign_command,
+     "CAMPAIGN.yaml [-o REPORT_DIR] [--server HOST:PORT]... (murk-track campaign --help)\n"
+     "request every sequence of a campaign from the server(s), evaluate them and write the report"},
+    {"expand", murk::track::expand_command,
+     "CAMPAIGN.yaml [-o DIR]\n"
+     "check a campaign and list its sequences; with -o, write each one's scene.yaml,\n"
+     "render.yaml and labels.yaml for murk solve / murk render"},
+};
+
 void usage(std::ostream& os) {
-  os << "usage: murk-track <command> [arguments]\n"
-        "\n"
-        "commands:\n"
-        "  offline DIR... [--params P.yaml] [-o REPORT_DIR] [--worst N]\n"
-        "                 evaluate folders of frames with their ground truth (murk render's\n"
-        "                 output; an optional labels.yaml per folder), print the detection\n"
-        "                 rate and write the report\n"
-        "  campaign CAMPAIGN.yaml [-o REPORT_DIR]\n"
-        "                 request every sequence of a campaign from the server(s), evaluate\n"
-        "                 them and write the report (needs the service client)\n"
-        "  expand CAMPAIGN.yaml [-o DIR]\n"
-        "                 check a campaign and list its sequences; with -o, write each one's\n"
-        "                 scene.yaml, render.yaml and labels.yaml for murk solve / murk render\n"
-        "  help           this text\n";
+  os << "usage: murk-track <command> [arguments]\n\ncommands:\n";
+  for (const auto& c : commands) {
+    os << "  " << c.name << ' ';
+    for (const char* p = c.help; *p; ++p) os << (*p == '\n' ? "\n      " : std::string(1, *p));
+    os << '\n';
+  }
+  os << "  help\n      this text\n";
 }
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -33,20 +49,20 @@ int main(int argc, char** argv) {
     usage(args.empty() ? std::cerr : std::cout);
     return args.empty() ? 2 : 0;
   }
-  const std::string command = args[0];
+  const std::string name = args[0];
   args.erase(args.begin());
-  try {
-    if (command == "offline") return murk::track::offline_command(args);
-    if (command == "campaign") return murk::track::campaign_command(args);
-    if (command == "expand") return murk::track::expand_command(args);
-  } catch (const murk::scene::SceneError& e) {
-    std::cerr << e.report();
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "murk-track " << command << ": " << e.what() << '\n';
+  for (const auto& c : commands) {
+    if (name != c.name) continue;
+    try {
+      return c.run(args);
+    } catch (const murk::scene::SceneError& e) {
+      std::cerr << e.report();
+    } catch (const std::exception& e) {
+      std::cerr << "murk-track " << name << ": " << e.what() << '\n';
+    }
     return 1;
   }
-  std::cerr << "murk-track: unknown command '" << command << "'\n";
+  std::cerr << "murk-track: unknown command '" << name << "'\n";
   usage(std::cerr);
   return 2;
 }
