@@ -292,7 +292,15 @@ TEST(Server, BadRequestsGetTheirCodes) {
   ClientOptions hurried = client_for(server.port());
   hurried.stream_deadline_s = 0.001;
   ServiceClient h(hurried);
-  EXPECT_EQ(code_of([&] { h.render_trajectory(render_request(name), [](v1::RenderedFrame&) { return true; }); }),
+  // Within every limit, and two full-size frames take far longer than 1 ms,
+  // so only the deadline can end this call (a request over a limit could be
+  // refused before the deadline passes on a fast machine).
+  auto slow_frames = render_request(name);
+  slow_frames.set_max_frames(2);
+  slow_frames.set_render_yaml(
+      "camera: {width: 640, height: 480, fov_deg: 70, tilt_deg: 90}\n"
+      "trajectory: {frame_rate: 1, generator: {type: straight_pass, from: [-1, 0], to: [1, 0], altitude: 1.5, speed: 1.0}}\n");
+  EXPECT_EQ(code_of([&] { h.render_trajectory(slow_frames, [](v1::RenderedFrame&) { return true; }); }),
             grpc::DEADLINE_EXCEEDED);
   // Garbage where a scene should be never takes the server down.
   std::mt19937 rng(11);
