@@ -112,6 +112,7 @@ void Frames(benchmark::State& state, const std::string& quality, int width, int 
              {"march", t.render.march},
              {"veil", t.render.veil},
              {"surfaces", t.render.surfaces},
+             {"blur", t.render.blur},
              {"interpolation", t.render.interpolation},
              {"develop", t.develop},
              {"noise", t.noise},

@@ -1,13 +1,20 @@
 // The speed-accuracy trade (docs/tradeoff.md): DOM settings swept one at a
 // time around `default` on the example scenes, each measured against a
-// converged Monte Carlo reference of the same frame; plus the presets, and
-// the reference's time to reach default's frame error.
-//   build/NAME/bench/tradeoff [--paths-per-pixel N] [--out DIR] [--quick]
+// Monte Carlo reference of the same frame; plus the presets, and the
+// reference's time to reach default's frame error.
+//   build/NAME/bench/tradeoff [--out DIR] [--quick] [--scenes A,B] [--reference-seconds S]
+//                             [--probe-paths N] [--bands I,J,K]
 // Writes DIR/tradeoff.csv and DIR/tradeoff.md (bench/tradeoff_plot.py draws
 // the PNG). References are cached in DIR/cache (they do not depend on the
 // DOM or the renderer).
+//
+// The frame is the renderer's 320 x 240 frame; the reference traces a subset
+// of its pixels (a 16 x 12 lattice, plus every 8th pixel on the cable for the
+// contrast) in a subset of its bands, so that its noise is small enough to
+// measure errors of a few per cent in the time a sweep allows (docs/tradeoff.md).
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +29,7 @@
 #include "murk/core/reference/path_tracer.h"
 #include "murk/core/reference/reference_frame.h"
 #include "murk/core/render/renderer.h"
+#include "murk/core/scene/geometry.h"
 #include "murk/core/scene/scene_loader.h"
 #include "murk/core/solver/light_field.h"
 #include "murk/core/solver/solver.h"
@@ -38,6 +46,14 @@ std::string read_text(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 // One example scene and where its camera looks from (down, over the cable).
@@ -65,50 +81,57 @@ std::string variant(const std::string& yaml, int bands) {
 }
 
 struct Reference {
-  reference::ReferenceFrame frame;
+  reference::ReferenceFrame frame;  // a strip: the lattice pixels, then the cable pixels
+  int lattice_pixels = 0;
   std::vector<Eigen::Vector3d> seabed_points;
-  std::vector<double> seabed_e;  // E_d per point and band
+  std::vector<double> seabed_e, seabed_se;  // E_d and its standard error per point and band
+  double probe_seconds = 0.0;
 };
 
-// Cached as raw floats/doubles: the reference depends only on the scene, pose and paths.
+template <class T>
+void put(std::ostream& out, const T& v) {
+  out.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+void get(std::istream& in, T& v) {
+  in.read(reinterpret_cast<char*>(&v), sizeof v);
+}
+template <class T>
+void put_vector(std::ostream& out, const std::vector<T>& v) {
+  put(out, v.size());
+  out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
+}
+template <class T>
+void get_vector(std::istream& in, std::vector<T>& v) {
+  std::size_t n = 0;
+  get(in, n);
+  if (!in || n > (std::size_t(1) << 32)) {
+    in.setstate(std::ios::failbit);
+    return;
+  }
+  v.resize(n);
+  in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T)));
+}
+
+// Cached as raw values: the reference depends only on the scene, pose, pixels, bands and paths.
 bool load_cache(const std::string& path, Reference& r) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   auto& f = r.frame;
-  std::size_t nv = 0, ne = 0;
-  in.read(reinterpret_cast<char*>(&f.width), sizeof f.width);
-  in.read(reinterpret_cast<char*>(&f.height), sizeof f.height);
-  in.read(reinterpret_cast<char*>(&f.bands), sizeof f.bands);
-  in.read(reinterpret_cast<char*>(&f.paths_per_pixel), sizeof f.paths_per_pixel);
-  in.read(reinterpret_cast<char*>(&f.seconds), sizeof f.seconds);
-  in.read(reinterpret_cast<char*>(&nv), sizeof nv);
-  f.radiance.resize(nv);
-  f.stderr_.resize(nv);
-  f.object.resize(nv / std::size_t(std::max(1, f.bands)));
-  in.read(reinterpret_cast<char*>(f.radiance.data()), std::streamsize(nv * sizeof(float)));
-  in.read(reinterpret_cast<char*>(f.stderr_.data()), std::streamsize(nv * sizeof(float)));
-  in.read(reinterpret_cast<char*>(f.object.data()), std::streamsize(f.object.size() * sizeof(int)));
-  in.read(reinterpret_cast<char*>(&ne), sizeof ne);
-  r.seabed_e.resize(ne);
-  in.read(reinterpret_cast<char*>(r.seabed_e.data()), std::streamsize(ne * sizeof(double)));
+  get(in, f.width), get(in, f.height), get(in, f.bands), get(in, f.paths_per_pixel), get(in, f.seconds);
+  get(in, r.lattice_pixels), get(in, r.probe_seconds);
+  get_vector(in, f.band_index), get_vector(in, f.pixels), get_vector(in, f.radiance), get_vector(in, f.stderr_);
+  get_vector(in, f.object), get_vector(in, r.seabed_e), get_vector(in, r.seabed_se);
   return bool(in);
 }
 
 void save_cache(const std::string& path, const Reference& r) {
   std::ofstream out(path, std::ios::binary);
   const auto& f = r.frame;
-  const std::size_t nv = f.radiance.size(), ne = r.seabed_e.size();
-  out.write(reinterpret_cast<const char*>(&f.width), sizeof f.width);
-  out.write(reinterpret_cast<const char*>(&f.height), sizeof f.height);
-  out.write(reinterpret_cast<const char*>(&f.bands), sizeof f.bands);
-  out.write(reinterpret_cast<const char*>(&f.paths_per_pixel), sizeof f.paths_per_pixel);
-  out.write(reinterpret_cast<const char*>(&f.seconds), sizeof f.seconds);
-  out.write(reinterpret_cast<const char*>(&nv), sizeof nv);
-  out.write(reinterpret_cast<const char*>(f.radiance.data()), std::streamsize(nv * sizeof(float)));
-  out.write(reinterpret_cast<const char*>(f.stderr_.data()), std::streamsize(nv * sizeof(float)));
-  out.write(reinterpret_cast<const char*>(f.object.data()), std::streamsize(f.object.size() * sizeof(int)));
-  out.write(reinterpret_cast<const char*>(&ne), sizeof ne);
-  out.write(reinterpret_cast<const char*>(r.seabed_e.data()), std::streamsize(ne * sizeof(double)));
+  put(out, f.width), put(out, f.height), put(out, f.bands), put(out, f.paths_per_pixel), put(out, f.seconds);
+  put(out, r.lattice_pixels), put(out, r.probe_seconds);
+  put_vector(out, f.band_index), put_vector(out, f.pixels), put_vector(out, f.radiance), put_vector(out, f.stderr_);
+  put_vector(out, f.object), put_vector(out, r.seabed_e), put_vector(out, r.seabed_se);
 }
 
 // A band quantity (band-integrated, like radiance per band) moved onto other
@@ -132,64 +155,97 @@ std::vector<double> rebin(const spectral::Wavelengths& from, const std::vector<d
   return out;
 }
 
+// The reference's bands (a subset of the scene's) as their own Wavelengths:
+// rebin() reads only centres and widths.
+std::vector<double> on_reference_bands(const spectral::Wavelengths& dom_wl, const std::vector<double>& v,
+                                       const spectral::Wavelengths& ref_wl, const std::vector<int>& bands) {
+  const std::vector<double> all = rebin(dom_wl, v, ref_wl);
+  std::vector<double> out;
+  for (int b : bands) out.push_back(all[std::size_t(b)]);
+  return out;
+}
+
 struct Errors {
-  double frame = 0.0, frame_raw = 0.0, seabed = 0.0, contrast = 0.0, contrast_ref = 0.0;
+  double frame = 0.0, frame_raw = 0.0, frame_bias = 0.0, seabed = 0.0, seabed_raw = 0.0, contrast = 0.0, contrast_ref = 0.0,
+         contrast_se = 0.0;
 };
 
-// Frame RMSE: RMS over pixels and bands of (DOM - reference), over the RMS
-// reference radiance, less the reference's own variance (an unbiased estimate
-// of the squared error against the exact frame).
+// Squared-error sums: the RMS over values of (DOM - reference) over the RMS
+// reference, less the reference's own variance (the reference is unbiased and
+// independent of the DOM, so E[(DOM - ref)^2] = (DOM - exact)^2 + se^2).
+struct ErrorSum {
+  double d2 = 0, s2 = 0, r2 = 0;
+  void add(double dom, double ref, double se) {
+    d2 += (dom - ref) * (dom - ref);
+    s2 += se * se;
+    r2 += ref * ref;
+  }
+  double corrected() const { return r2 > 0 ? std::sqrt(std::max(0.0, d2 - s2) / r2) : 0.0; }
+  double raw() const { return r2 > 0 ? std::sqrt(d2 / r2) : 0.0; }
+};
+
 Errors compare(const Reference& ref, const spectral::Wavelengths& ref_wl, const render::BandFrame& dom,
                const spectral::Wavelengths& dom_wl, const std::vector<double>& dom_seabed, int cable) {
   Errors e;
   const auto& f = ref.frame;
-  const std::size_t px = std::size_t(f.width) * f.height, nb = std::size_t(f.bands);
-  double d2 = 0, s2 = 0, l2 = 0;
-  double cable_sum[2] = {0, 0}, bed_sum[2] = {0, 0};
+  const std::size_t nb = std::size_t(f.bands);
+  ErrorSum frame;
+  double bias_dom = 0.0, bias_ref = 0.0;
+  double cable_sum[2] = {0, 0}, bed_sum[2] = {0, 0}, cable_var = 0, bed_var = 0;
   int cable_n = 0, bed_n = 0;
   std::vector<double> l(static_cast<std::size_t>(dom.bands));
-  for (std::size_t i = 0; i < px; ++i) {
-    for (std::size_t k = 0; k < l.size(); ++k) l[k] = dom.radiance[i * l.size() + k];
-    const auto lr = rebin(dom_wl, l, ref_wl);
-    double sd = 0, sr = 0;
+  for (std::size_t i = 0; i < f.pixels.size(); ++i) {
+    const std::size_t px = std::size_t(f.pixels[i][1]) * std::size_t(dom.width) + std::size_t(f.pixels[i][0]);
+    for (std::size_t k = 0; k < l.size(); ++k) l[k] = dom.radiance[px * l.size() + k];
+    const auto lr = on_reference_bands(dom_wl, l, ref_wl, f.band_index);
+    double sd = 0, sr = 0, sv = 0;
     for (std::size_t k = 0; k < nb; ++k) {
-      const double r = f.radiance[i * nb + k];
-      d2 += (lr[k] - r) * (lr[k] - r);
-      s2 += double(f.stderr_[i * nb + k]) * double(f.stderr_[i * nb + k]);
-      l2 += r * r;
+      const double r = f.radiance[i * nb + k], se = f.stderr_[i * nb + k];
+      if (int(i) < ref.lattice_pixels) {
+        frame.add(lr[k], r, se);
+        bias_dom += lr[k];
+        bias_ref += r;
+      }
       sd += lr[k];
       sr += r;
+      sv += se * se;
     }
     if (f.object[i] == cable) {
-      cable_sum[0] += sd, cable_sum[1] += sr, ++cable_n;
-    } else if (f.object[i] < 0) {
-      bed_sum[0] += sd, bed_sum[1] += sr, ++bed_n;
+      cable_sum[0] += sd, cable_sum[1] += sr, cable_var += sv, ++cable_n;
+    } else if (f.object[i] < 0 && int(i) < ref.lattice_pixels) {
+      bed_sum[0] += sd, bed_sum[1] += sr, bed_var += sv, ++bed_n;
     }
   }
-  e.frame_raw = std::sqrt(d2 / l2);
-  e.frame = std::sqrt(std::max(0.0, d2 - s2) / l2);
+  e.frame = frame.corrected();
+  e.frame_raw = frame.raw();
+  e.frame_bias = bias_ref > 0 ? bias_dom / bias_ref - 1.0 : 0.0;
   // Cable-to-seabed contrast (band sums): 1 - L_cable / L_seabed, what a tracker sees.
   if (cable_n > 0 && bed_n > 0) {
     const double c_dom = 1.0 - (cable_sum[0] / cable_n) / (bed_sum[0] / bed_n);
-    const double c_ref = 1.0 - (cable_sum[1] / cable_n) / (bed_sum[1] / bed_n);
+    const double lc = cable_sum[1] / cable_n, lb = bed_sum[1] / bed_n;
+    const double c_ref = 1.0 - lc / lb;
     e.contrast_ref = c_ref;
     e.contrast = std::abs(c_dom - c_ref) / std::abs(c_ref);
+    // The reference contrast's own standard error (first order), relative to it.
+    const double se_c = (lc / lb) * std::sqrt(cable_var / (cable_n * cable_n) / (lc * lc) + bed_var / (bed_n * bed_n) / (lb * lb));
+    e.contrast_se = se_c / std::abs(c_ref);
   }
   // Seabed irradiance RMSE over the points and bands, relative to the RMS reference.
-  double q2 = 0, r2 = 0;
-  const std::size_t points = ref.seabed_e.size() / nb;
+  ErrorSum bed;
+  const int ref_all = ref_wl.size();
+  const std::size_t points = ref.seabed_points.size();
   const std::size_t dnb = std::size_t(dom.bands);
   for (std::size_t p = 0; p < points; ++p) {
     const std::vector<double> v(dom_seabed.begin() + std::ptrdiff_t(p * dnb),
                                 dom_seabed.begin() + std::ptrdiff_t((p + 1) * dnb));
     const auto vr = rebin(dom_wl, v, ref_wl);
-    for (std::size_t k = 0; k < nb; ++k) {
-      const double r = ref.seabed_e[p * nb + k];
-      q2 += (vr[k] - r) * (vr[k] - r);
-      r2 += r * r;
+    for (int k = 0; k < ref_all; ++k) {
+      const std::size_t i = p * std::size_t(ref_all) + std::size_t(k);
+      bed.add(vr[std::size_t(k)], ref.seabed_e[i], ref.seabed_se[i]);
     }
   }
-  e.seabed = r2 > 0 ? std::sqrt(q2 / r2) : 0.0;
+  e.seabed = bed.corrected();
+  e.seabed_raw = bed.raw();
   return e;
 }
 
@@ -199,40 +255,74 @@ struct Row {
   Errors err;
 };
 
+// A point 2 cm above the seabed near (x, y), moved in y until nothing (the
+// cable, a rock) lies within 15 cm of it: irradiance on the seabed, not
+// inside or beside an object.
+Eigen::Vector3d clear_seabed_point(const scene::ObjectSet& objects, double x, double y, double z0) {
+  Eigen::Vector3d p(x, y, z0 + 0.02);
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    bool clear = true;
+    for (int i = -1; i <= 1 && clear; ++i)
+      for (int j = -1; j <= 1 && clear; ++j)
+        for (int k = 0; k <= 1 && clear; ++k) {
+          if (!i && !j && !k) continue;
+          const Eigen::Vector3d d = Eigen::Vector3d(i, j, k).normalized();
+          clear = !objects.intersect(p, d, 0.0, 0.15).has_value();
+        }
+    if (clear) return p;
+    p.y() += 0.1;
+  }
+  return p;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int paths = 512;
   std::string out_dir = "tradeoff_out";
   bool quick = false;
+  double reference_seconds = 60.0;
+  long long probe_paths = 40000;
+  std::vector<int> ref_bands = {2, 5, 8};  // 440, 500, 560 nm of the example scenes' 11 bands
+  std::vector<std::string> only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--paths-per-pixel" && i + 1 < argc) paths = std::atoi(argv[++i]);
-    else if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
+    const bool v = i + 1 < argc;
+    if (a == "--out" && v) out_dir = argv[++i];
     else if (a == "--quick") quick = true;
-    else {
-      std::cerr << "usage: tradeoff [--paths-per-pixel N] [--out DIR] [--quick]\n";
+    else if (a == "--scenes" && v) only = split(argv[++i]);
+    else if (a == "--reference-seconds" && v) reference_seconds = std::atof(argv[++i]);
+    else if (a == "--probe-paths" && v) probe_paths = std::atoll(argv[++i]);
+    else if (a == "--bands" && v) {
+      ref_bands.clear();
+      for (const auto& b : split(argv[++i])) ref_bands.push_back(std::stoi(b));
+    } else {
+      std::cerr << "usage: tradeoff [--out DIR] [--quick] [--scenes A,B] [--reference-seconds S] "
+                   "[--probe-paths N] [--bands I,J,K]\n";
       return 2;
     }
   }
   std::filesystem::create_directories(out_dir + "/cache");
-  const std::vector<SceneCase> cases = {
+  std::vector<SceneCase> cases = {
       {"paper_coastal", {0.5, 0.0, 1.5}},
       {"paper_clear_ocean", {0.5, 0.0, 1.5}},
       {"auv_survey", {0.0, 0.0, 2.0}},
       {"shallow_sun", {5.0, 5.0, 1.5}},
       {"turbid_plume", {0.5, 0.0, 1.5}},
   };
-  // The frame: 32 x 24 pixels, 70 degrees, flat port, looking straight down.
-  const render::Camera camera(render::Intrinsics::from_fov(32, 24, 70.0), true);
-  const render::Camera big(render::Intrinsics::from_fov(320, 240, 70.0), true);
+  if (!only.empty())
+    std::erase_if(cases, [&](const SceneCase& c) { return std::find(only.begin(), only.end(), c.name) == only.end(); });
+  // The frame: 320 x 240 pixels, 70 degrees, flat port, looking straight down.
+  const render::Camera camera(render::Intrinsics::from_fov(320, 240, 70.0), true);
   const render::CameraMount mount;
+  constexpr int kStep = 20;  // the reference's lattice: every 20th pixel, 16 x 12
   std::vector<Row> rows;
   struct EqualError {
     std::string scene;
-    double err_default, ref_s, dom_solve_s, dom_render_s, s1;
+    double err_default, ref_s_per_value, dom_solve_s, dom_render_s, s1;
+    int values;
   };
   std::vector<EqualError> equal;
+  std::vector<std::string> ref_lines;
   for (const auto& sc : cases) {
     const std::string text = read_text(std::string(MURK_SOURCE_DIR) + "/scenes/" + sc.name + ".yaml");
     const std::string base_yaml = variant(text, 0);
@@ -240,32 +330,81 @@ int main(int argc, char** argv) {
     render::Pose pose;
     pose.position = sc.position;
     pose.world_from_vehicle = render::attitude_from_ypr(sc.yaw_deg, 0, 0);
+    const scene::ObjectSet objects(base);
     int cable = -1;
     for (std::size_t o = 0; o < base.objects.size(); ++o)
       if (cable < 0 && std::holds_alternative<scene::CableDesc>(base.objects[o].shape)) cable = int(o);
-    // The reference: the frame, and E_d on a 3 x 3 grid of seabed points.
+    // The pixels: the lattice, then every 8th pixel (both ways) whose central ray ends on the cable.
     Reference ref;
+    std::vector<std::array<int, 2>> pixels;
+    for (int y = kStep / 2; y < 240; y += kStep)
+      for (int x = kStep / 2; x < 320; x += kStep) pixels.push_back({x, y});
+    ref.lattice_pixels = static_cast<int>(pixels.size());
+    {
+      const Eigen::Matrix3d wv = pose.world_from_vehicle.toRotationMatrix();
+      const Eigen::Matrix3d wc = wv * render::vehicle_from_camera(mount);
+      const Eigen::Vector3d origin = pose.position + wv * mount.offset;
+      for (int y = 4; y < 240; y += 8)
+        for (int x = 4; x < 320; x += 8) {
+          const auto hit = objects.intersect(origin, wc * camera.ray(x + 0.5, y + 0.5), 1e-9, 1e3);
+          if (hit && int(hit->object) == cable) pixels.push_back({x, y});
+        }
+    }
+    // E_d on a 3 x 3 grid of seabed points clear of objects.
     const Eigen::Vector3d lo = base.domain.min, size = base.domain.size();
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        ref.seabed_points.emplace_back(lo.x() + size.x() * (0.25 + 0.25 * i), lo.y() + size.y() * (0.25 + 0.25 * j),
-                                       lo.z() + 0.02);
-    const std::string cache = out_dir + "/cache/" + sc.name + "_" + std::to_string(paths) + ".bin";
+        ref.seabed_points.push_back(clear_seabed_point(objects, lo.x() + size.x() * (0.25 + 0.25 * i),
+                                                       lo.y() + size.y() * (0.25 + 0.25 * j), lo.z()));
+    std::string key = sc.name + "_" + std::to_string(int(reference_seconds)) + "s_" + std::to_string(probe_paths);
+    for (int b : ref_bands) key += "_" + std::to_string(b);
+    const std::string cache = out_dir + "/cache/" + key + ".bin";
     if (!load_cache(cache, ref)) {
+      // Two pilot passes time the paths (less the set-up, which both pay); the
+      // frame then gets the power of two that fills the budget.
       reference::FrameOptions fo;
-      fo.paths_per_pixel = paths;
+      fo.bands = ref_bands;
+      fo.pixels = pixels;
+      fo.seed = 99;
+      fo.paths_per_pixel = 1;
+      reference::reference_frame(base, pose, camera, mount, fo);  // first touches
+      fo.paths_per_pixel = 4;
+      const double t4 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
+      fo.paths_per_pixel = 20;
+      const double t20 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
+      const double per_path = std::max(1e-6 * reference_seconds, (t20 - t4) / 16.0);
+      long long n = 16;
+      while (t4 + per_path * double(2 * n) <= reference_seconds && n < (1 << 24)) n *= 2;
+      fo.paths_per_pixel = int(n);
+      fo.seed = 1;
       ref.frame = reference::reference_frame(base, pose, camera, mount, fo);
+      const auto t0 = Clock::now();
       for (const auto& p : ref.seabed_points) {
         reference::ReferenceOptions po;
-        po.paths = 20000;
+        po.paths = probe_paths;
         const auto r = reference::reference_probe(base, p, {}, po);
         ref.seabed_e.insert(ref.seabed_e.end(), r.e_down.mean.begin(), r.e_down.mean.end());
+        ref.seabed_se.insert(ref.seabed_se.end(), r.e_down.stderr_.begin(), r.e_down.stderr_.end());
       }
+      ref.probe_seconds = since(t0);
       save_cache(cache, ref);
     }
-    std::fprintf(stderr, "%s: reference %lld paths/pixel, relative stderr %.3f, %.1f s\n", sc.name.c_str(),
-                 ref.frame.paths_per_pixel, ref.frame.relative_stderr(), ref.frame.seconds);
+    const double values = double(ref.frame.radiance.size());
+    std::fprintf(stderr,
+                 "%s: reference %lld paths/pixel x %d pixels x %d bands, relative stderr %.4f (s1 %.2f), %.1f s; "
+                 "probes %.1f s; %zu cable pixels\n",
+                 sc.name.c_str(), ref.frame.paths_per_pixel, ref.frame.width, ref.frame.bands,
+                 ref.frame.relative_stderr(), ref.frame.relative_stderr() * std::sqrt(double(ref.frame.paths_per_pixel)),
+                 ref.frame.seconds, ref.probe_seconds, ref.frame.pixels.size() - std::size_t(ref.lattice_pixels));
 
+    {
+      char l[256];
+      std::snprintf(l, sizeof l, "| %s | %lld | %d x %d | %.2f %% | %.2f | %.0f | %.0f |\n", sc.name.c_str(),
+                    ref.frame.paths_per_pixel, ref.frame.width, ref.frame.bands, 100 * ref.frame.relative_stderr(),
+                    ref.frame.relative_stderr() * std::sqrt(double(ref.frame.paths_per_pixel)), ref.frame.seconds,
+                    ref.probe_seconds);
+      ref_lines.push_back(l);
+    }
     auto run = [&](const std::string& sweep, const std::string& setting, const std::string& yaml,
                    const std::function<void(solver::SolverSettings&)>& change) {
       const scene::SceneDesc s = scene::load_scene_string(yaml, sc.name);
@@ -279,19 +418,27 @@ int main(int argc, char** argv) {
       r.setting = setting;
       r.solve_s = since(t0);
       r.memory_mib = double(v.report.memory_bytes) / (1 << 20);
-      solver::LightField field(v);
-      const auto frame = render::render_bands(field, pose, camera, mount);
-      const auto t1 = Clock::now();
-      render::render_bands(field, pose, big, mount);
-      r.render_s = since(t1);
+      const solver::LightField field(v);
+      // Timed twice, the faster kept (the first also pays for first touches).
+      render::BandFrame frame;
+      r.render_s = 1e30;
+      for (int rep = 0; rep < 2; ++rep) {
+        const auto t1 = Clock::now();
+        frame = render::render_bands(field, pose, camera, mount);
+        r.render_s = std::min(r.render_s, since(t1));
+      }
       std::vector<double> seabed;
       for (const auto& p : ref.seabed_points) {
         const auto pr = field.probe(p, {}, 16);
         seabed.insert(seabed.end(), pr.e_down.begin(), pr.e_down.end());
       }
       r.err = compare(ref, base.wavelengths, frame, s.wavelengths, seabed, cable);
-      std::fprintf(stderr, "  %-10s %-22s solve %7.2f s  render %6.3f s  frame %6.3f  seabed %6.3f  contrast %6.3f\n",
-                   sweep.c_str(), setting.c_str(), r.solve_s, r.render_s, r.err.frame, r.err.seabed, r.err.contrast);
+      std::fprintf(stderr,
+                   "  %-10s %-22s solve %7.2f s  render %6.3f s  frame %6.3f (raw %6.3f, bias %+6.3f)  seabed %6.3f "
+                   "(raw %6.3f)  contrast %6.3f (ref %5.3f +- %.3f)\n",
+                   sweep.c_str(), setting.c_str(), r.solve_s, r.render_s, r.err.frame, r.err.frame_raw, r.err.frame_bias,
+                   r.err.seabed,
+                   r.err.seabed_raw, r.err.contrast, r.err.contrast_ref, r.err.contrast_se);
       rows.push_back(r);
       return r;
     };
@@ -308,15 +455,8 @@ int main(int argc, char** argv) {
       if (std::string(q) == "default") {
         // Equal error: the reference's own error falls as s1 / sqrt(N).
         const double s1 = ref.frame.relative_stderr() * std::sqrt(double(ref.frame.paths_per_pixel));
-        equal.push_back({sc.name, r.err.frame, ref.frame.seconds / double(ref.frame.paths_per_pixel), r.solve_s,
-                         0.0, s1});
-        // DOM render time of the same small frame.
-        const scene::SceneDesc s = scene::load_scene_string(YAML::Dump(n), sc.name);
-        const solver::SolvedVolume v = solver::solve(s, YAML::Dump(n), solver::resolve_settings(s));
-        solver::LightField field(v);
-        const auto t1 = Clock::now();
-        render::render_bands(field, pose, camera, mount);
-        equal.back().dom_render_s = since(t1);
+        equal.push_back({sc.name, r.err.frame, ref.frame.seconds / (double(ref.frame.paths_per_pixel) * values),
+                         r.solve_s, r.render_s, s1, 320 * 240 * base.wavelengths.size()});
       }
     }
     if (quick) continue;
@@ -341,12 +481,12 @@ int main(int argc, char** argv) {
 
   // CSV, Markdown.
   std::ofstream csv(out_dir + "/tradeoff.csv");
-  csv << "scene,sweep,setting,solve_s,render_320x240_s,memory_MiB,frame_rmse,frame_rmse_raw,seabed_rmse,contrast_error,"
-         "contrast_ref\n";
+  csv << "scene,sweep,setting,solve_s,render_320x240_s,memory_MiB,frame_rmse,frame_rmse_raw,frame_bias,seabed_rmse,"
+         "seabed_rmse_raw,contrast_error,contrast_ref,contrast_ref_se\n";
   for (const auto& r : rows)
     csv << r.scene << ',' << r.sweep << ',' << r.setting << ',' << r.solve_s << ',' << r.render_s << ','
-        << r.memory_mib << ',' << r.err.frame << ',' << r.err.frame_raw << ',' << r.err.seabed << ',' << r.err.contrast
-        << ',' << r.err.contrast_ref << '\n';
+        << r.memory_mib << ',' << r.err.frame << ',' << r.err.frame_raw << ',' << r.err.frame_bias << ',' << r.err.seabed << ','
+        << r.err.seabed_raw << ',' << r.err.contrast << ',' << r.err.contrast_ref << ',' << r.err.contrast_se << '\n';
   std::ofstream md(out_dir + "/tradeoff.md");
   md << "| scene | sweep | setting | solve s | render s (320x240) | memory MiB | frame RMSE | seabed E_d RMSE | "
         "contrast error |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -357,14 +497,17 @@ int main(int argc, char** argv) {
                   100 * r.err.frame, 100 * r.err.seabed, 100 * r.err.contrast);
     md << line;
   }
-  md << "\n| scene | default frame error | reference paths/pixel for it | reference s | DOM solve + render s | "
-        "ratio, one frame | ratio per frame, 300 frames |\n|---|---|---|---|---|---|---|\n";
+  md << "\n| scene | reference paths/pixel | pixels x bands | frame relative s.e. | per path | frame s | probes s "
+        "|\n|---|---|---|---|---|---|---|\n";
+  for (const auto& l : ref_lines) md << l;
+  md << "\n| scene | default frame error | reference paths/pixel for it | reference s (320x240, all bands) | DOM solve + "
+        "render s | ratio, one frame | ratio per frame, 300 frames |\n|---|---|---|---|---|---|---|\n";
   for (const auto& e : equal) {
     const double n = e.err_default > 0 ? std::pow(e.s1 / e.err_default, 2) : 0.0;
-    const double t_ref = n * e.ref_s;
+    const double t_ref = n * e.ref_s_per_value * e.values;
     const double one = t_ref / (e.dom_solve_s + e.dom_render_s);
     const double many = t_ref / (e.dom_solve_s / 300.0 + e.dom_render_s);
-    std::snprintf(line, sizeof line, "| %s | %.1f %% | %.0f | %.2f | %.2f + %.4f | %.1f | %.0f |\n", e.scene.c_str(),
+    std::snprintf(line, sizeof line, "| %s | %.1f %% | %.0f | %.3g | %.2f + %.3f | %.3g | %.3g |\n", e.scene.c_str(),
                   100 * e.err_default, n, t_ref, e.dom_solve_s, e.dom_render_s, one, many);
     md << line;
   }

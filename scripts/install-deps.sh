@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev     # bench/
   libopenimageio-dev   # EXR and PNG output (core/image only)
+  zlib1g-dev           # PNG frames deflated directly (core/image)
   libopencv-dev        # the client's tracker; in tests only the camera model's check against cv::undistortPoints
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc  # the service (proto/, server/, client/)
   libsqlite3-dev       # the server's volume catalogue

@@ -1,9 +1,14 @@
 #include "murk/core/render/frame_maker.h"
 
+#include <malloc.h>
+
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <numbers>
+#include <span>
 #include <stdexcept>
+#include <vector>
 
 #include "murk/core/scene/geometry.h"
 #include "murk/core/scene/random.h"
@@ -69,25 +74,68 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Two independent standard normal numbers (Box-Muller) from one 64-bit draw.
-std::pair<float, float> gaussians(scene::SplitMix64& rng) {
-  const std::uint64_t bits = rng.next();
-  const float u1 = (static_cast<float>(bits >> 40) + 0.5f) * 0x1.0p-24f;
-  const float u2 = static_cast<float>((bits >> 16) & 0xffffff) * 0x1.0p-24f;
-  const float r = std::sqrt(-2.0f * std::log(u1));
-  const float a = 2.0f * std::numbers::pi_v<float> * u2;
-  return {r * std::cos(a), r * std::sin(a)};
+// Standard normal numbers from uniforms u in (0, 1), in place, by Acklam's
+// rational approximation of the normal quantile (relative error below 1.2e-9
+// in double, float here; coefficients from P. J. Acklam, "An algorithm for
+// computing the inverse normal cumulative distribution function", 2003).
+// The central branch, taken by 95 % of draws, has no transcendental call and
+// runs as one vectorised loop over the row; the tails are redone after.
+// Box-Muller's log, sqrt, cos and sin per pair took most of a frame's noise
+// time.
+void normals_from_uniforms(std::span<float> u) {
+  constexpr float a[6] = {-3.969683028665376e+01f, 2.209460984245205e+02f, -2.759285104469687e+02f,
+                          1.383577518672690e+02f,  -3.066479806614716e+01f, 2.506628277459239e+00f};
+  constexpr float b[5] = {-5.447609879822406e+01f, 1.615858368580409e+02f, -1.556989798598866e+02f,
+                          6.680131188771972e+01f,  -1.328068155288572e+01f};
+  constexpr double c[6] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                           -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  constexpr double d[4] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                           3.754408661907416e+00};
+  constexpr float kLow = 0.02425f;
+  thread_local std::vector<float> p;
+  p.assign(u.begin(), u.end());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const float q = p[i] - 0.5f, r = q * q;
+    u[i] = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+           (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0f);
+  }
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    if (p[i] > kLow && p[i] < 1.0f - kLow) continue;
+    const double pi = p[i] < 0.5f ? double(p[i]) : 1.0 - double(p[i]);
+    const double q = std::sqrt(-2.0 * std::log(pi));
+    const double x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+                     ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+    u[i] = static_cast<float>(p[i] < 0.5f ? x : -x);
+  }
 }
 
-// Poisson by Knuth's method, for small means.
+// Poisson for small means by inversion: one uniform draw, then the CDF walked
+// up from 0 (Knuth's product method drew one uniform per count, which made
+// the noise of dim frames, where most pixels hold few electrons, slow).
 float poisson(scene::SplitMix64& rng, float mean) {
-  const double l = std::exp(-double(mean));
-  double k = 0.0, p = 1.0;
-  do {
-    k += 1.0;
-    p *= rng.uniform();
-  } while (p > l);
-  return static_cast<float>(k - 1.0);
+  const double u = rng.uniform();
+  double p = std::exp(-double(mean)), cdf = p;
+  int k = 0;
+  while (u > cdf && k < 200) {
+    ++k;
+    p *= double(mean) / k;
+    cdf += p;
+  }
+  return static_cast<float>(k);
+}
+
+// A frame allocates tens of MiB of buffers and frees them again. glibc hands
+// blocks that large to mmap and back to the kernel at free, so every frame
+// paid for page faults on fresh zeroed pages: more than half of a 640 x 480
+// frame's time (measured, render_bench). Keeping freed memory in the heap
+// makes the next frame reuse it; the process then holds its peak frame
+// memory, which a renderer would need again anyway.
+void keep_freed_memory() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest allowed threshold
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  });
 }
 
 }  // namespace
@@ -110,17 +158,23 @@ void add_sensor_noise(DevelopedFrame& f, double full_well, double read_noise, st
   parallel_rows(f.height, threads, [&](int y, int) {
     scene::SplitMix64 rng(seed ^ (0x9e3779b97f4a7c15ULL * (std::uint64_t(y) + 1)));
     float* v = f.linear.data() + std::size_t(y) * row;
+    // One normal number per value: uniforms (k + 1/2) 2^-23, k of 23 bits,
+    // two per 64-bit draw (all exact in float, so never 0 or 1; the tails
+    // reach 5.2 sigma), turned into normals in one pass.
+    thread_local std::vector<float> z;
+    z.resize(row);
     for (std::size_t i = 0; i < row; i += 2) {
-      const auto [z1, z2] = gaussians(rng);
-      const float z[2] = {z1, z2};
-      for (std::size_t j = i; j < std::min(i + 2, row); ++j) {
-        const float mean = std::clamp(v[j], 0.0f, 1.0f) * well;
-        // Shot noise: Poisson; above 30 electrons its normal limit, which adds
-        // to the read noise's in quadrature.
-        const float e = mean > 30.0f ? mean + std::sqrt(mean + read * read) * z[j - i]
-                                     : poisson(rng, mean) + read * z[j - i];
-        v[j] = std::clamp(e, 0.0f, well) / well;
-      }
+      const std::uint64_t bits = rng.next();
+      z[i] = (static_cast<float>(bits >> 41) + 0.5f) * 0x1.0p-23f;
+      if (i + 1 < row) z[i + 1] = (static_cast<float>((bits >> 9) & 0x7fffff) + 0.5f) * 0x1.0p-23f;
+    }
+    normals_from_uniforms(z);
+    for (std::size_t j = 0; j < row; ++j) {
+      const float mean = std::clamp(v[j], 0.0f, 1.0f) * well;
+      // Shot noise: Poisson; above 30 electrons its normal limit, which adds
+      // to the read noise's in quadrature.
+      const float e = mean > 30.0f ? mean + std::sqrt(mean + read * read) * z[j] : poisson(rng, mean) + read * z[j];
+      v[j] = std::clamp(e, 0.0f, well) / well;
     }
   });
 }
@@ -134,6 +188,7 @@ FrameMaker::FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDe
       mount_(mount_of(desc.camera)),
       trajectory_(trajectory_of(volume.scene, desc.trajectory)),
       threads_(threads) {
+  keep_freed_memory();
   const auto& c = desc.camera;
   const auto& wl = volume.scene.wavelengths;
   sensor_ = c.sensor == "mono_machine_vision" ? spectral::mono_machine_vision_sensor(wl) : spectral::cie_srgb_sensor(wl);
@@ -159,10 +214,18 @@ FrameMaker::FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDe
 BandFrame FrameMaker::bands_at(const Pose& pose, RenderTimes* times) const {
   // Vehicle lamps move with the camera, and so does their light in the water.
   const solver::LightField field = field_.moved(vehicle_at(pose));
+  return render_bands(field, pose, rays_, mount_, render_options(), times);
+}
+
+RenderOptions FrameMaker::render_options() const {
   RenderOptions options;
   options.threads = threads_;
+  // The water's in-scattered light varies slowly across a frame: the quality
+  // sets how finely it is sampled (docs/tradeoff.md measures what it costs).
+  const scene::Quality q = volume_.scene.solver.quality;
+  options.lattice_across = q == scene::Quality::fast ? 40 : q == scene::Quality::high ? 160 : 80;
   options.peak_blur = blur_ ? &*blur_ : nullptr;
-  return render_bands(field, pose, rays_, mount_, options, times);
+  return options;
 }
 
 Frame FrameMaker::render(int index) const {
@@ -192,7 +255,7 @@ Frame FrameMaker::render(int index) const {
     for (float& v : f.bands.radiance) v *= mean;
   }
   auto t0 = Clock::now();
-  f.image = develop(f.bands, rays_, sensor_, exposure_);
+  f.image = develop(f.bands, rays_, sensor_, exposure_, threads_);
   if (desc_.camera.auto_exposure) {
     const auto g = static_cast<float>(auto_exposure_gain(f.image));
     for (float& v : f.image.linear) v *= g;

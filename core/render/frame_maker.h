@@ -59,6 +59,8 @@ class FrameMaker {
 
   int frames() const { return static_cast<int>(poses_.size()); }
   const Camera& camera() const { return camera_; }
+  // What every frame is rendered with (threads, lattice, peak blur).
+  RenderOptions render_options() const;
   const Pose& pose(int index) const { return poses_.at(static_cast<std::size_t>(index)); }
   // Safe to call from several threads at once.
   Frame render(int index) const;

@@ -33,10 +33,20 @@ struct Plane {
   const float* at(int x, int y) const { return v.data() + (std::size_t(y) * w + x) * c; }
 };
 
+// The same layout over memory the caller owns (the frame's own buffer, so the
+// full-size level is neither copied in nor out).
+struct View {
+  float* v;
+  int w, h, c;
+  View(Plane& p) : v(p.v.data()), w(p.w), h(p.h), c(p.c) {}
+  View(float* v_, int w_, int h_, int c_) : v(v_), w(w_), h(h_), c(c_) {}
+  float* at(int x, int y) const { return v + (std::size_t(y) * w + x) * c; }
+};
+
 // Half the size, each pixel the mean of the (up to) 2 x 2 it covers. With
 // up_add's weights (each coarse pixel hands out as many pixels' worth as it
 // covers) the pair keeps the image's sum.
-Plane down(const Plane& in, int threads) {
+Plane down(const View& in, int threads) {
   Plane out((in.w + 1) / 2, (in.h + 1) / 2, in.c);
   parallel_rows(out.h, threads, [&](int y, int) {
     const int y0 = 2 * y, y1 = std::min(2 * y + 1, in.h - 1);
@@ -84,9 +94,9 @@ void blur5(Plane& p, int threads) {
   });
 }
 
-// fine += weight * (coarse upsampled bilinearly to fine's size); weight per
+// fine = keep * fine + (coarse upsampled bilinearly to fine's size); keep per
 // channel, or 1 when null.
-void up_add(const Plane& coarse, Plane& fine, const float* weight, int threads) {
+void up_add(const Plane& coarse, const View& fine, const float* keep, int threads) {
   auto axis = [](int i, int n, int& j0, int& j1, float& f) {
     const double c = 0.5 * i - 0.25;
     const double fl = std::floor(c);
@@ -107,7 +117,7 @@ void up_add(const Plane& coarse, Plane& fine, const float* weight, int threads) 
       float* o = fine.at(x, y);
       for (int k = 0; k < fine.c; ++k) {
         const float u = wa * a[k] + wb * b[k] + wc * c[k] + wd * d[k];
-        o[k] += weight ? weight[k] * u : u;
+        o[k] = (keep ? keep[k] * o[k] : o[k]) + u;
       }
     }
   });
@@ -239,25 +249,22 @@ void PeakBlur::apply(int width, int height, int stride, std::span<float> light, 
     const std::vector<double> w = level_weights(k, lambda[std::size_t(k)], levels);
     for (int l = 0; l <= levels; ++l) weight[std::size_t(l)][std::size_t(k)] = static_cast<float>(w[std::size_t(l)]);
   }
+  // pyramid[l - 1] is level l; level 0 is `light` itself.
+  const View full(light.data(), width, height, stride);
   std::vector<Plane> pyramid;
-  pyramid.emplace_back(width, height, stride);
-  std::copy(light.begin(), light.end(), pyramid.front().v.begin());
-  for (int l = 1; l <= levels; ++l) pyramid.push_back(down(pyramid.back(), threads));
+  pyramid.push_back(down(full, threads));
+  for (int l = 2; l <= levels; ++l) pyramid.push_back(down(pyramid.back(), threads));
   // Collapse from the coarsest level: acc = w_l blur(level l) + up(acc).
   Plane acc(pyramid.back().w, pyramid.back().h, stride);
   for (int l = levels; l >= 1; --l) {
-    Plane& p = pyramid[std::size_t(l)];
+    Plane& p = pyramid[std::size_t(l) - 1];
     blur5(p, threads);
     const float* wl = weight[std::size_t(l)].data();
     for (std::size_t i = 0; i < p.v.size(); ++i) p.v[i] *= wl[i % std::size_t(stride)];
     if (l < levels) up_add(acc, p, nullptr, threads);
     acc = std::move(p);
   }
-  Plane& full = pyramid.front();
-  const float* w0 = weight[0].data();
-  for (std::size_t i = 0; i < full.v.size(); ++i) full.v[i] *= w0[i % std::size_t(stride)];
-  up_add(acc, full, nullptr, threads);
-  std::copy(full.v.begin(), full.v.end(), light.begin());
+  up_add(acc, full, weight[0].data(), threads);
 }
 
 }  // namespace murk::render

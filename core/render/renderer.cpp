@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 
 namespace murk::render {
@@ -21,7 +22,7 @@ constexpr double kDepthTolerance = 0.1;
 int lattice_step(const RenderOptions& o, int width) {
   if (o.lattice > 0) return o.lattice;
   int step = 1;
-  while (step * 2 <= width / 80) step *= 2;
+  while (step * 2 <= width / std::max(1, o.lattice_across)) step *= 2;
   return step;
 }
 
@@ -103,7 +104,9 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
   // peak blur, what arrives unscattered (e^{-c D}) stays sharp and what
   // scattered in the peak (e^{-K' D} - e^{-c D}) is blurred below.
   const PeakBlur* blur = options.peak_blur;
-  std::vector<float> length(pixels), peak(blur ? pixels * st : 0);
+  std::vector<float> length(pixels);
+  // Written whole below, so not zeroed first.
+  const std::unique_ptr<float[]> peak(blur ? new float[pixels * st] : nullptr);
   parallel_rows(h, workers, [&](int y, int worker) {
     const auto t0 = Clock::now();
     std::vector<float> trans(static_cast<std::size_t>(st)), sharp(trans), end(trans);
@@ -120,7 +123,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
       field.end_radiance(stop, d, end);
       float* out = f.radiance.data() + px * nb;
       if (blur) {
-        float* pk = peak.data() + px * st;
+        float* pk = peak.get() + px * st;
         for (int k = 0; k < st; ++k) pk[k] = (trans[k] - sharp[k]) * end[k];
         for (int k = 0; k < nb; ++k) out[k] = sharp[k] * end[k];
       } else {
@@ -142,11 +145,11 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
     }
     std::vector<double> lambda(static_cast<std::size_t>(nb));
     for (int k = 0; k < nb; ++k) lambda[std::size_t(k)] = blur->peak_rate(k) * median;
-    blur->apply(w, h, st, peak, lambda, workers);
+    blur->apply(w, h, st, std::span<float>(peak.get(), pixels * st), lambda, workers);
     parallel_rows(h, workers, [&](int y, int) {
       for (int x = 0; x < w; ++x) {
         const std::size_t px = std::size_t(y) * w + x;
-        const float* pk = peak.data() + px * st;
+        const float* pk = peak.get() + px * st;
         float* out = f.radiance.data() + px * nb;
         for (int k = 0; k < nb; ++k) out[k] += pk[k];
       }
@@ -235,7 +238,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
 }
 
 DevelopedFrame develop(const BandFrame& frame, const PixelRays& rays, const spectral::SensorResponse& sensor,
-                       const spectral::Exposure& exposure) {
+                       const spectral::Exposure& exposure, int threads) {
   DevelopedFrame d;
   d.width = frame.width;
   d.height = frame.height;
@@ -248,15 +251,17 @@ DevelopedFrame develop(const BandFrame& frame, const PixelRays& rays, const spec
   const std::array<double, 3> scale = exposure.apply({1.0, 1.0, 1.0});
   for (int c = 0; c < d.channels; ++c)
     for (int b = 0; b < nb; ++b) weight[std::size_t(c) * nb + b] = static_cast<float>(sensor.weight[c][b] * scale[c]);
-  for (std::size_t px = 0; px < pixels; ++px) {
-    const float* l = frame.radiance.data() + px * nb;
-    for (int c = 0; c < d.channels; ++c) {
-      const float* wc = weight.data() + std::size_t(c) * nb;
-      float v = 0.0f;
-      for (int b = 0; b < nb; ++b) v += wc[b] * l[b];
-      d.linear[px * d.channels + c] = rays.vignetting[px] * v;
+  parallel_rows(d.height, threads, [&](int y, int) {
+    for (std::size_t px = std::size_t(y) * d.width; px < std::size_t(y + 1) * d.width; ++px) {
+      const float* l = frame.radiance.data() + px * nb;
+      for (int c = 0; c < d.channels; ++c) {
+        const float* wc = weight.data() + std::size_t(c) * nb;
+        float v = 0.0f;
+        for (int b = 0; b < nb; ++b) v += wc[b] * l[b];
+        d.linear[px * d.channels + c] = rays.vignetting[px] * v;
+      }
     }
-  }
+  });
   return d;
 }
 
@@ -288,7 +293,8 @@ std::vector<std::uint8_t> encode_srgb8(const DevelopedFrame& f) {
   }();
   std::vector<std::uint8_t> out(f.linear.size());
   for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = table[static_cast<std::size_t>(std::clamp(f.linear[i], 0.0f, 1.0f) * 65536.0f + 0.5f)];
+    // NaN (which std::clamp passes through) maps to 0, never outside the table.
+    out[i] = table[static_cast<std::size_t>((f.linear[i] > 0.0f ? std::min(f.linear[i], 1.0f) : 0.0f) * 65536.0f + 0.5f)];
   return out;
 }
 

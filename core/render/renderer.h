@@ -46,9 +46,10 @@ struct BandFrame {
 struct RenderOptions {
   // The in-scattered light is computed every `lattice` pixels and interpolated
   // between them (depth-aware; pixels whose ray length differs from all
-  // neighbours' by more than 10 % get their own). 1: every pixel; 0: about 80
-  // lattice points across the image.
+  // neighbours' by more than 10 % get their own). 1: every pixel; 0: about
+  // `lattice_across` lattice points across the image (the step a power of 2).
   int lattice = 0;
+  int lattice_across = 80;
   int threads = 0;  // 0: all cores
   // The delta-M peak's distance blur (peak_blur.h); null: surfaces arrive
   // attenuated by the scaled K' and sharp.
@@ -77,7 +78,7 @@ struct DevelopedFrame {
 };
 
 DevelopedFrame develop(const BandFrame& frame, const PixelRays& rays, const spectral::SensorResponse& sensor,
-                       const spectral::Exposure& exposure);
+                       const spectral::Exposure& exposure, int threads = 1);
 DevelopedFrame develop(const BandFrame& frame, const Camera& camera, const spectral::SensorResponse& sensor,
                        const spectral::Exposure& exposure);
 

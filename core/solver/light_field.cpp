@@ -249,7 +249,7 @@ struct Clearance {
     if (distance.empty()) return true;
     if (q.z() > top) return u.z() >= 0.0;
     if (u.z() <= 1e-9) return false;
-    const double reach = (top - q.z()) / u.z() * std::hypot(u.x(), u.y());
+    const double reach = (top - q.z()) / u.z() * std::sqrt(u.x() * u.x() + u.y() * u.y());
     const double fx = (q.x() - origin.x()) / cell, fy = (q.y() - origin.y()) / cell;
     if (!(fx >= 0.0 && fy >= 0.0 && fx < nx && fy < ny)) return false;
     return double(distance[std::size_t(fy) * nx + std::size_t(fx)]) > reach;

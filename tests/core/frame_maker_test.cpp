@@ -143,8 +143,9 @@ trajectory:
   std::vector<double> mean(f.bands.radiance.size(), 0.0);
   for (int s = 0; s < 5; ++s) {
     const render::Pose p = traj.at(f.truth.pose.t + ((s + 0.5) / 5 - 0.5) * 0.2);
-    const auto b = render::render_bands(solver::LightField(vol).moved(render::vehicle_at(p)), p, sharp.camera(),
-                                        render::mount_of(moving.camera), 2);
+    const auto b = render::render_bands(solver::LightField(vol).moved(render::vehicle_at(p)), p,
+                                        render::PixelRays(sharp.camera()), render::mount_of(moving.camera),
+                                        sharp.render_options());
     for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += double(b.radiance[i]) / 5.0;
   }
   double err = 0.0, norm = 0.0;
@@ -180,4 +181,38 @@ trajectory:
   const double expected = shift * std::sqrt((25.0 - 1.0) / (12.0 * 25.0));
   const double measured = std::sqrt(dip_variance(f.bands.radiance) - dip_variance(still.bands.radiance));
   EXPECT_NEAR(measured / expected, 1.0, 0.25) << "smear " << measured << " px, expected " << expected;
+}
+
+// The sensor noise on flat frames: shot noise is Poisson (variance = mean
+// electrons) plus Gaussian read noise, for dim pixels (the Poisson draw) and
+// bright ones (its normal limit), and no draw leaves [0, 1].
+TEST(SensorNoise, MeanAndVarianceAreShotPlusReadNoise) {
+  const double well = 10000.0, read = 4.0;
+  for (double electrons : {0.5, 3.0, 25.0, 400.0, 5000.0}) {
+    render::DevelopedFrame f;
+    f.width = 1000;
+    f.height = 600;
+    f.channels = 3;
+    f.linear.assign(std::size_t(f.width) * f.height * f.channels, static_cast<float>(electrons / well));
+    render::add_sensor_noise(f, well, read, 12345, 2);
+    double sum = 0.0, sum2 = 0.0;
+    for (float v : f.linear) {
+      ASSERT_FALSE(std::isnan(v)) << "electrons=" << electrons;
+      ASSERT_GE(v, 0.0f);
+      ASSERT_LE(v, 1.0f);
+      const double e = double(v) * well;
+      sum += e;
+      sum2 += e * e;
+    }
+    const double n = double(f.linear.size()), mean = sum / n, var = sum2 / n - mean * mean;
+    // Clipping at 0 biases the dimmest cases up, so compare where it is rare.
+    if (electrons >= 25.0) {
+      const double expected = electrons + read * read;
+      EXPECT_NEAR(mean, electrons, 5.0 * std::sqrt(expected / n)) << "electrons=" << electrons;
+      EXPECT_NEAR(var / expected, 1.0, 0.02) << "electrons=" << electrons;
+    } else {
+      EXPECT_GT(mean, electrons) << "electrons=" << electrons << ": clipping at 0 can only raise the mean";
+      EXPECT_LT(mean, electrons + read) << "electrons=" << electrons;
+    }
+  }
 }

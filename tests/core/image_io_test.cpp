@@ -21,6 +21,31 @@ TEST(ImageIo, Png8RoundTripsExactly) {
   for (std::size_t i = 0; i < px.size(); ++i) EXPECT_EQ(std::lround(img.pixels[i] * 255.0f), px[i]) << "i=" << i;
 }
 
+// A camera-sized frame: smooth gradients with noise, as frames are, in colour
+// (8 bit) and grey (16 bit); large enough that the encoder splits its work.
+TEST(ImageIo, CameraSizedFramesRoundTripExactly) {
+  std::mt19937 rng(7);
+  const int w = 640, h = 480;
+  std::vector<std::uint8_t> rgb(std::size_t(w) * h * 3);
+  std::vector<std::uint16_t> grey(std::size_t(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * w + x;
+      for (int c = 0; c < 3; ++c) rgb[3 * i + c] = static_cast<std::uint8_t>((x / 3 + y / 2 + 40 * c + rng() % 7) & 0xff);
+      grey[i] = static_cast<std::uint16_t>(60 * x + 17 * y + rng() % 300);
+    }
+  const FloatImage a = decode_float_image(encode_png8(w, h, 3, rgb), "png");
+  ASSERT_EQ(a.pixels.size(), rgb.size());
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < rgb.size(); ++i) bad += std::lround(a.pixels[i] * 255.0f) != rgb[i];
+  EXPECT_EQ(bad, 0u) << "8-bit samples that did not round-trip";
+  const FloatImage b = decode_float_image(encode_png16(w, h, 1, grey), "png");
+  ASSERT_EQ(b.pixels.size(), grey.size());
+  bad = 0;
+  for (std::size_t i = 0; i < grey.size(); ++i) bad += std::lround(b.pixels[i] * 65535.0f) != grey[i];
+  EXPECT_EQ(bad, 0u) << "16-bit samples that did not round-trip";
+}
+
 TEST(ImageIo, Png16AndExrRoundTrip) {
   std::mt19937 rng(5);
   std::vector<std::uint16_t> p16(4 * 6);
