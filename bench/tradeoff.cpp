@@ -28,6 +28,8 @@
 
 #include "murk/core/reference/path_tracer.h"
 #include "murk/core/reference/reference_frame.h"
+#include "murk/core/render/frame_maker.h"
+#include "murk/core/render/peak_blur.h"
 #include "murk/core/render/renderer.h"
 #include "murk/core/scene/geometry.h"
 #include "murk/core/scene/scene_loader.h"
@@ -314,6 +316,7 @@ int main(int argc, char** argv) {
   // The frame: 320 x 240 pixels, 70 degrees, flat port, looking straight down.
   const render::Camera camera(render::Intrinsics::from_fov(320, 240, 70.0), true);
   const render::CameraMount mount;
+  const render::PixelRays rays(camera);
   constexpr int kStep = 20;  // the reference's lattice: every 20th pixel, 16 x 12
   std::vector<Row> rows;
   struct EqualError {
@@ -419,12 +422,18 @@ int main(int argc, char** argv) {
       r.solve_s = since(t0);
       r.memory_mib = double(v.report.memory_bytes) / (1 << 20);
       const solver::LightField field(v);
+      // As murk render draws frames: the quality's lattice and the peak blur
+      // (its set-up is per volume, so it is not timed).
+      const render::PeakBlur blur(v, render::pixels_per_radian(rays));
+      render::RenderOptions options;
+      options.lattice_across = render::lattice_across_for(s.solver.quality);
+      options.peak_blur = &blur;
       // Timed twice, the faster kept (the first also pays for first touches).
       render::BandFrame frame;
       r.render_s = 1e30;
       for (int rep = 0; rep < 2; ++rep) {
         const auto t1 = Clock::now();
-        frame = render::render_bands(field, pose, camera, mount);
+        frame = render::render_bands(field, pose, rays, mount, options);
         r.render_s = std::min(r.render_s, since(t1));
       }
       std::vector<double> seabed;

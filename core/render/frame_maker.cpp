@@ -140,6 +140,18 @@ void keep_freed_memory() {
 
 }  // namespace
 
+int lattice_across_for(scene::Quality quality) {
+  return quality == scene::Quality::fast ? 40 : quality == scene::Quality::high ? 160 : 80;
+}
+
+double pixels_per_radian(const PixelRays& rays) {
+  const int w = rays.width, h = rays.height;
+  const Eigen::Vector3f a = rays.direction[std::size_t(h / 2) * w + w / 2];
+  const Eigen::Vector3f b = rays.direction[std::size_t(h / 2) * w + std::min(w / 2 + 1, w - 1)];
+  const double angle = std::acos(std::clamp(double(a.dot(b)), -1.0, 1.0));
+  return angle > 0.0 ? 1.0 / angle : 0.0;
+}
+
 scene::VehicleDesc vehicle_at(const Pose& pose) {
   scene::VehicleDesc vehicle;
   vehicle.position = pose.position;
@@ -201,14 +213,8 @@ FrameMaker::FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDe
         break;
       }
   poses_ = frame_poses(volume.scene, desc.trajectory);
-  if (c.peak_blur) {
-    // The camera's scale in the water: the angle between the central pixels' rays.
-    const int w = rays_.width, h = rays_.height;
-    const Eigen::Vector3f a = rays_.direction[std::size_t(h / 2) * w + w / 2];
-    const Eigen::Vector3f b = rays_.direction[std::size_t(h / 2) * w + std::min(w / 2 + 1, w - 1)];
-    const double angle = std::acos(std::clamp(double(a.dot(b)), -1.0, 1.0));
-    if (angle > 0.0) blur_.emplace(volume, 1.0 / angle);
-  }
+  if (c.peak_blur)
+    if (const double scale = pixels_per_radian(rays_); scale > 0.0) blur_.emplace(volume, scale);
 }
 
 BandFrame FrameMaker::bands_at(const Pose& pose, RenderTimes* times) const {
@@ -222,8 +228,7 @@ RenderOptions FrameMaker::render_options() const {
   options.threads = threads_;
   // The water's in-scattered light varies slowly across a frame: the quality
   // sets how finely it is sampled (docs/tradeoff.md measures what it costs).
-  const scene::Quality q = volume_.scene.solver.quality;
-  options.lattice_across = q == scene::Quality::fast ? 40 : q == scene::Quality::high ? 160 : 80;
+  options.lattice_across = lattice_across_for(volume_.scene.solver.quality);
   options.peak_blur = blur_ ? &*blur_ : nullptr;
   return options;
 }

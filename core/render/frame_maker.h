@@ -82,6 +82,14 @@ class FrameMaker {
   int threads_;
 };
 
+// How finely a frame samples the water's in-scattered light for a solve of
+// this quality (RenderOptions::lattice_across).
+int lattice_across_for(scene::Quality quality);
+
+// The camera's scale in the water for the peak blur: pixels per radian
+// between the central pixels' rays (0 when they coincide).
+double pixels_per_radian(const PixelRays& rays);
+
 // The vehicle description of a pose (for LightField::moved).
 scene::VehicleDesc vehicle_at(const Pose& pose);
 
