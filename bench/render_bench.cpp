@@ -97,11 +97,13 @@ void Frames(benchmark::State& state, const std::string& quality, int width, int 
   const render::FrameMaker maker(vol, scene::load_render_string(camera_yaml(width, height)), 2);
   std::map<std::string, double> split;
   int i = 0, n = 0;
-  double total = 0.0;
+  double total = 0.0, render_wall = 0.0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
     render::Frame f = maker.render(i);
     const auto t1 = Clock::now();
+    // The frame less its sensor, noise and ground truth: the rendering proper.
+    render_wall += std::chrono::duration<double>(t1 - t0).count() - f.times.develop - f.times.noise - f.times.truth;
     const auto png = image::encode_png8(f.image.width, f.image.height, f.image.channels, render::encode_srgb8(f.image));
     benchmark::DoNotOptimize(png.data());
     const double encode = since(t1), seconds = since(t0);
@@ -123,6 +125,7 @@ void Frames(benchmark::State& state, const std::string& quality, int width, int 
     i = (i + 1) % maker.frames();
   }
   state.counters["frames_per_s"] = n / total;
+  state.counters["render_wall_ms"] = 1e3 * render_wall / n;
   state.counters["vs_baseline"] = total / n / baseline_seconds();
   // Thread seconds per frame of each part (render parts run on 2 threads).
   for (const auto& [name, v] : split) state.counters[name + "_ms"] = 1e3 * v / n;
@@ -234,6 +237,11 @@ BENCHMARK(Baseline)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecon
 BENCHMARK_CAPTURE(Frames, Default640x480, std::string("default"), 640, 480)
     ->UseManualTime()->MinTime(5.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Frames, Fast320x240, std::string("fast"), 320, 240)
+    ->UseManualTime()->MinTime(5.0)->Unit(benchmark::kMillisecond);
+// The same size at default and high: what the fast preset saves per frame.
+BENCHMARK_CAPTURE(Frames, Default320x240, std::string("default"), 320, 240)
+    ->UseManualTime()->MinTime(5.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Frames, High320x240, std::string("high"), 320, 240)
     ->UseManualTime()->MinTime(5.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(AccuracyReuse, SameAltitude, 0.0)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(AccuracyReuse, HalfMetreHigher, 0.5)->Iterations(1)->Unit(benchmark::kSecond);

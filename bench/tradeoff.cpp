@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -304,6 +305,7 @@ int main(int argc, char** argv) {
     }
   }
   std::filesystem::create_directories(out_dir + "/cache");
+  render::keep_freed_memory();  // as murk render and the server do (FrameMaker)
   std::vector<SceneCase> cases = {
       {"paper_coastal", {0.5, 0.0, 1.5}},
       {"paper_clear_ocean", {0.5, 0.0, 1.5}},
@@ -425,17 +427,26 @@ int main(int argc, char** argv) {
       // As murk render draws frames: the quality's lattice and the peak blur
       // (its set-up is per volume, so it is not timed).
       const render::PeakBlur blur(v, render::pixels_per_radian(rays));
+      const render::RenderQuality q = render::render_quality(s.solver.quality);
       render::RenderOptions options;
-      options.lattice_across = render::lattice_across_for(s.solver.quality);
-      options.peak_blur = &blur;
+      options.lattice_across = q.lattice_across;
+      options.surface_step = q.surface_step;
+      options.peak_blur = q.peak_blur ? &blur : nullptr;
       // Timed twice, the faster kept (the first also pays for first touches).
       render::BandFrame frame;
       r.render_s = 1e30;
+      render::RenderTimes split;
       for (int rep = 0; rep < 2; ++rep) {
+        render::RenderTimes t;
         const auto t1 = Clock::now();
-        frame = render::render_bands(field, pose, rays, mount, options);
-        r.render_s = std::min(r.render_s, since(t1));
+        frame = render::render_bands(field, pose, rays, mount, options, &t);
+        const double took = since(t1);
+        if (took < r.render_s) r.render_s = took, split = t;
       }
+      if (std::getenv("MURK_TRADEOFF_SPLIT"))
+        std::fprintf(stderr, "    render thread ms: surfaces %.1f blur %.1f march %.1f veil %.1f interpolation %.1f\n",
+                     1e3 * split.surfaces, 1e3 * split.blur, 1e3 * split.march, 1e3 * split.veil,
+                     1e3 * split.interpolation);
       std::vector<double> seabed;
       for (const auto& p : ref.seabed_points) {
         const auto pr = field.probe(p, {}, 16);

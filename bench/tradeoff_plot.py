@@ -5,8 +5,8 @@
 
 Needs Debian's python3-matplotlib (scripts/install-deps.sh installs it).
 x: DOM solve time plus the render time of one 320 x 240 frame, summed over
-the scenes; y: the mean over the scenes of the seabed irradiance RMSE and the
-raw frame RMSE (see docs/tradeoff.md for both).
+the scenes; y: the mean over the scenes of the seabed irradiance RMSE and of
+the frame RMSE less the reference's own noise (see docs/tradeoff.md for both).
 """
 import csv
 import sys
@@ -27,10 +27,10 @@ def main(src, dst):
     for (sweep, setting), rs in by_setting.items():
         t = sum(float(r["solve_s"]) + float(r["render_320x240_s"]) for r in rs)
         seabed = sum(float(r["seabed_rmse"]) for r in rs) / len(rs)
-        frame = sum(float(r["frame_rmse_raw"]) for r in rs) / len(rs)
+        frame = sum(float(r["frame_rmse"]) for r in rs) / len(rs)
         points.append((t, seabed, frame, sweep, setting))
     fig, axes = plt.subplots(1, 2, figsize=(12, 5))
-    for ax, k, label in ((axes[0], 1, "seabed E_d RMSE"), (axes[1], 2, "frame RMSE (raw, incl. reference noise)")):
+    for ax, k, label in ((axes[0], 1, "seabed E_d RMSE"), (axes[1], 2, "frame RMSE (less the reference's noise)")):
         sweeps = sorted({p[3] for p in points})
         for s in sweeps:
             ps = [p for p in points if p[3] == s]
@@ -44,6 +44,7 @@ def main(src, dst):
                 front.append(p)
         ax.step([p[0] for p in front], [p[k] for p in front], where="post", color="k", lw=1.2, label="Pareto front")
         ax.set_xscale("log")
+        ax.set_yscale("log")  # the coarse settings are tens of times worse than the front
         ax.set_xlabel("solve + one 320x240 frame, s (sum over scenes)")
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)

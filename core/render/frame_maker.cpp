@@ -124,6 +124,8 @@ float poisson(scene::SplitMix64& rng, float mean) {
   return static_cast<float>(k);
 }
 
+}  // namespace
+
 // A frame allocates tens of MiB of buffers and frees them again. glibc hands
 // blocks that large to mmap and back to the kernel at free, so every frame
 // paid for page faults on fresh zeroed pages: more than half of a 640 x 480
@@ -138,10 +140,17 @@ void keep_freed_memory() {
   });
 }
 
-}  // namespace
 
-int lattice_across_for(scene::Quality quality) {
-  return quality == scene::Quality::fast ? 40 : quality == scene::Quality::high ? 160 : 80;
+RenderQuality render_quality(scene::Quality quality) {
+  switch (quality) {
+    case scene::Quality::fast:
+      return {20, 2, false};
+    case scene::Quality::standard:
+      return {80, 1, true};
+    case scene::Quality::high:
+      return {160, 1, true};
+  }
+  return {};
 }
 
 double pixels_per_radian(const PixelRays& rays) {
@@ -213,7 +222,7 @@ FrameMaker::FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDe
         break;
       }
   poses_ = frame_poses(volume.scene, desc.trajectory);
-  if (c.peak_blur)
+  if (c.peak_blur && render_quality(volume.scene.solver.quality).peak_blur)
     if (const double scale = pixels_per_radian(rays_); scale > 0.0) blur_.emplace(volume, scale);
 }
 
@@ -228,7 +237,9 @@ RenderOptions FrameMaker::render_options() const {
   options.threads = threads_;
   // The water's in-scattered light varies slowly across a frame: the quality
   // sets how finely it is sampled (docs/tradeoff.md measures what it costs).
-  options.lattice_across = lattice_across_for(volume_.scene.solver.quality);
+  const RenderQuality q = render_quality(volume_.scene.solver.quality);
+  options.lattice_across = q.lattice_across;
+  options.surface_step = q.surface_step;
   options.peak_blur = blur_ ? &*blur_ : nullptr;
   return options;
 }

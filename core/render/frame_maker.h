@@ -82,13 +82,26 @@ class FrameMaker {
   int threads_;
 };
 
-// How finely a frame samples the water's in-scattered light for a solve of
-// this quality (RenderOptions::lattice_across).
-int lattice_across_for(scene::Quality quality);
+// What the render side of a quality preset does (docs/renderer.md): how
+// finely a frame samples the water's in-scattered light and the surfaces'
+// lighting, and whether it blurs the forward peak (with the camera's
+// `peak_blur` also on).
+struct RenderQuality {
+  int lattice_across = 80;
+  int surface_step = 1;
+  bool peak_blur = true;
+};
+RenderQuality render_quality(scene::Quality quality);
 
 // The camera's scale in the water for the peak blur: pixels per radian
 // between the central pixels' rays (0 when they coincide).
 double pixels_per_radian(const PixelRays& rays);
+
+// Keeps memory that frames free in the process's heap for the next frame
+// (glibc would return it to the kernel, and each frame then paid for fresh
+// pages: half of a 640 x 480 frame's time). Once per process; FrameMaker
+// calls it.
+void keep_freed_memory();
 
 // The vehicle description of a pose (for LightField::moved).
 scene::VehicleDesc vehicle_at(const Pose& pose);

@@ -107,20 +107,102 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
   std::vector<float> length(pixels);
   // Written whole below, so not zeroed first.
   const std::unique_ptr<float[]> peak(blur ? new float[pixels * st] : nullptr);
+  // With a surface step > 1: first the geometry of every pixel and the
+  // lighting of the lattice pixels, then every other pixel interpolates
+  // between its lattice neighbours when they agree.
+  // Neighbours whose rays differ in length by more than this see seabed
+  // points too far apart for their lighting to be interpolated (grazing views).
+  constexpr float kSurfaceAgree = 0.02f;
+  const int ss = std::max(1, options.surface_step);
+  const LatticeAxis sx(w, ss), sy(h, ss);
+  std::vector<solver::RayEnd> ends(ss > 1 ? pixels : 0);
+  std::vector<float> node_end(ss > 1 ? std::size_t(sx.n) * sy.n * st : 0);
+  if (ss > 1) {
+    parallel_rows(h, workers, [&](int y, int worker) {
+      const auto t0 = Clock::now();
+      for (int x = 0; x < w; ++x) {
+        const std::size_t px = std::size_t(y) * w + x;
+        const solver::RayStop stop = field.trace(origin, ray(px));
+        length[px] = static_cast<float>(stop.t);
+        ends[px] = stop.end;
+        f.object[px] = stop.object;
+      }
+      spent[std::size_t(worker)].surfaces += since(t0);
+    });
+    parallel_rows(sy.n, workers, [&](int j, int worker) {
+      const auto t0 = Clock::now();
+      for (int i = 0; i < sx.n; ++i) {
+        const std::size_t px = std::size_t(sy.pixel(j)) * w + sx.pixel(i);
+        const Eigen::Vector3d d = ray(px);
+        field.end_radiance(field.trace(origin, d), d,
+                           std::span<float>(node_end.data() + (std::size_t(j) * sx.n + i) * st, std::size_t(st)));
+      }
+      spent[std::size_t(worker)].surfaces += since(t0);
+    });
+  }
   parallel_rows(h, workers, [&](int y, int worker) {
     const auto t0 = Clock::now();
     std::vector<float> trans(static_cast<std::size_t>(st)), sharp(trans), end(trans);
+    int j = 0;
+    float fy = 0.0f;
+    if (ss > 1) sy.cell(y, j, fy);
     for (int x = 0; x < w; ++x) {
       const std::size_t px = std::size_t(y) * w + x;
       const Eigen::Vector3d d = ray(px);
-      const solver::RayStop stop = field.trace(origin, d);
-      length[px] = static_cast<float>(stop.t);
+      solver::RayStop stop;
+      bool lit = false;
+      if (ss > 1) {
+        int i;
+        float fx;
+        sx.cell(x, i, fx);
+        const int i1 = std::min(i + 1, sx.n - 1), j1 = std::min(j + 1, sy.n - 1);
+        const std::size_t nodes[4] = {std::size_t(j) * sx.n + i, std::size_t(j) * sx.n + i1,
+                                      std::size_t(j1) * sx.n + i, std::size_t(j1) * sx.n + i1};
+        const std::size_t at[4] = {std::size_t(sy.pixel(j)) * w + sx.pixel(i), std::size_t(sy.pixel(j)) * w + sx.pixel(i1),
+                                   std::size_t(sy.pixel(j1)) * w + sx.pixel(i), std::size_t(sy.pixel(j1)) * w + sx.pixel(i1)};
+        // Every pixel of the cell ends on the same surface as this one (a
+        // silhouette in the cell can cast a contact shadow into it), the
+        // corners at similar distances, and the corners' lighting within 25 %
+        // of each other (a shadow or cone edge crosses the cell otherwise).
+        bool agree = true;
+        for (int yy = sy.pixel(j); agree && yy <= sy.pixel(j1); ++yy)
+          for (int xx = sx.pixel(i); agree && xx <= sx.pixel(i1); ++xx) {
+            const std::size_t c = std::size_t(yy) * w + xx;
+            agree = ends[c] == ends[px] && f.object[c] == f.object[px];
+          }
+        float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
+        for (int c = 0; agree && c < 4; ++c) {
+          agree = std::abs(length[at[c]] - length[px]) <= kSurfaceAgree * length[px];
+          float sum = 0.0f;
+          for (int k = 0; k < nb; ++k) sum += node_end[nodes[c] * st + k];
+          lo = std::min(lo, sum);
+          hi = std::max(hi, sum);
+        }
+        agree = agree && hi <= 1.25f * lo;
+        stop.t = length[px];
+        stop.end = ends[px];
+        stop.object = f.object[px];
+        if (agree) {
+          const float wq[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+          for (int k = 0; k < st; ++k) {
+            float v = 0.0f;
+            for (int c = 0; c < 4; ++c) v += wq[c] * node_end[nodes[c] * st + k];
+            end[k] = v;
+          }
+          lit = true;
+        } else {
+          stop = field.trace(origin, d);
+        }
+      } else {
+        stop = field.trace(origin, d);
+        length[px] = static_cast<float>(stop.t);
+      }
       if (stop.surface()) {
         f.depth[px] = static_cast<float>(stop.t);
         f.object[px] = stop.object;
       }
       field.transmittance(origin, d, stop.t, trans, blur ? std::span<float>(sharp) : std::span<float>());
-      field.end_radiance(stop, d, end);
+      if (!lit) field.end_radiance(stop, d, end);
       float* out = f.radiance.data() + px * nb;
       if (blur) {
         float* pk = peak.get() + px * st;

@@ -50,6 +50,12 @@ struct RenderOptions {
   // `lattice_across` lattice points across the image (the step a power of 2).
   int lattice = 0;
   int lattice_across = 80;
+  // Surface lighting (direct beams, shadows, diffuse irradiance) computed
+  // every `surface_step` pixels both ways and interpolated between them where
+  // the four neighbours end on the same surface at similar distances (cable
+  // edges and shadowed objects get their own); 1: every pixel. Geometry and
+  // attenuation stay per pixel.
+  int surface_step = 1;
   int threads = 0;  // 0: all cores
   // The delta-M peak's distance blur (peak_blur.h); null: surfaces arrive
   // attenuated by the scaled K' and sharp.

@@ -248,13 +248,14 @@ double sky_radiance_in_water(const scene::SceneDesc& scene, const Boundaries& b,
   return 0.0;
 }
 
-std::vector<Eigen::Vector3d> lamp_images(const Grid& g, const Boundaries& b, const std::vector<BandMedium>& media) {
+std::vector<Eigen::Vector3d> lamp_images(const Grid& g, const Boundaries& b, const std::vector<BandMedium>& media,
+                                         double depth) {
   std::vector<Vec3> images{Vec3::Zero()};
   if (!b.periodic_x && !b.periodic_y) return images;
   double k_min = std::numeric_limits<double>::infinity();
   for (const auto& m : media)
     for (double k : m.sigma_t) k_min = std::min(k_min, k);
-  const double reach = kLampImageDepth / std::max(k_min, 1e-9);
+  const double reach = depth / std::max(k_min, 1e-9);
   const Vec3 size = g.extent();
   auto cells = [&](bool periodic, double l) {
     return periodic ? std::min(kMaxLampImages, static_cast<int>(std::ceil(reach / l))) : 0;

@@ -76,10 +76,16 @@ std::vector<DirectBeam> direct_beams_at(const scene::SceneDesc& scene, const Gri
 // the lamp itself (zero) first, then the copies by increasing distance, out to
 // kLampImageDepth optical depths of the clearest band (K'), at most
 // kMaxLampImages cells either way. Just {0} with open sides.
+// Frames need less: copies past kFrameLampImageDepth together add about 1e-4
+// of the lamp's own light on the seabed below it (the sum beyond depth tau
+// goes as E1(tau)), far below a frame's quantisation, and in periodic scenes
+// the copies were most of a frame's surface time.
 inline constexpr double kLampImageDepth = 12.0;  // e^-12 = 6e-6
+inline constexpr double kFrameLampImageDepth = 7.0;
 inline constexpr int kMaxLampImages = 24;
 std::vector<Eigen::Vector3d> lamp_images(const Grid& grid, const Boundaries& b,
-                                         const std::vector<BandMedium>& media);
+                                         const std::vector<BandMedium>& media,
+                                         double depth = kLampImageDepth);
 
 // The sun's direction of travel in the water (refracted at a water_surface top),
 // and the fraction of its horizontal irradiance that enters.

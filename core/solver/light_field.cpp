@@ -313,7 +313,7 @@ LightField::Shared::Shared(const SolvedVolume& v)
   ncoef = sh_count(order);
   if (ncoef > kMaxCoef) throw std::invalid_argument("light field: SH order above 24");
   uniform = std::all_of(media.begin(), media.end(), [](const BandMedium& m) { return m.stride == 0; });
-  lamp_offsets = lamp_images(grid, bounds, media);
+  lamp_offsets = lamp_images(grid, bounds, media, kFrameLampImageDepth);
   const std::size_t cells = uniform ? 1 : grid.count();
   kt.assign(cells * stride, 0.0f);
   c.assign(cells * stride, 0.0f);

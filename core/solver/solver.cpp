@@ -44,7 +44,7 @@ SolverSettings resolve_settings(const scene::SceneDesc& scene) {
       n_long = 24, s.sn_order = 8, s.sh_order = 5, s.tolerance = 1e-4, s.max_orders = 1000;
       break;
     case scene::Quality::high:
-      n_long = 40, s.sn_order = 12, s.sh_order = 9, s.tolerance = 1e-5, s.max_orders = 2000;
+      n_long = 48, s.sn_order = 8, s.sh_order = 3, s.tolerance = 1e-5, s.max_orders = 2000;
       break;
   }
   const Eigen::Vector3d size = scene.domain.size();

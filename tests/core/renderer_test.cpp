@@ -162,3 +162,45 @@ solver: {quality: fast, grid: [16, 12, 8]}
     EXPECT_EQ(f.object, exact.object);
   }
 }
+
+TEST(Renderer, SurfaceLightingLatticeMatchesEveryPixel) {
+  // The `fast` quality lights the surfaces every 2nd pixel both ways and
+  // interpolates where the four neighbours end on the same surface at
+  // similar distances. Against lighting every pixel: the same objects and
+  // depths, and radiance off by little, also along the cable, the rock and
+  // the shadows the two spots cast.
+  const auto vol = solve_text(R"(
+domain: {size: [8, 6, 4], origin: [-4, -3, 0], lateral: periodic}
+water: {preset: coastal}
+seabed: {albedo: sand}
+objects: [{type: cable, points: [[-4, -0.3, 0.06], [0, 0.1, 0.06], [4, 0.3, 0.06]], radius: 0.06, albedo: 0.05},
+          {type: rock, center: [0.8, -0.6, 0.3], radius: 0.3, albedo: rock}]
+vehicle: {position: [0, 0, 1.5]}
+lights:
+  - {type: spot, mount: vehicle, offset: [0.4, 0.3, -0.15], aim: [0.2, -0.1, -1], inner_deg: 30, outer_deg: 50, power_w: 20, spectrum: white_led}
+  - {type: point, position: [-1, 1, 3], power_w: 50, spectrum: incandescent}
+solver: {quality: fast, grid: [16, 12, 8]}
+)");
+  const solver::LightField field(vol);
+  const render::Camera camera(render::Intrinsics::from_fov(160, 120, 80.0), true);
+  const render::PixelRays rays(camera);
+  render::Pose pose;
+  pose.position = Eigen::Vector3d(0, 0, 1.5);
+  const render::CameraMount mount{Eigen::Vector3d(0.3, 0, -0.1), 60.0};
+  const auto exact = render::render_bands(field, pose, rays, mount, render::RenderOptions{});
+  for (int step : {2, 3}) {
+    render::RenderOptions o;
+    o.surface_step = step;
+    const auto f = render::render_bands(field, pose, rays, mount, o);
+    EXPECT_EQ(f.object, exact.object) << "step " << step;
+    EXPECT_EQ(f.depth, exact.depth) << "step " << step;
+    double d = 0.0, n = 0.0;
+    for (std::size_t i = 0; i < f.radiance.size(); ++i) {
+      const double a = f.radiance[i], b = exact.radiance[i];
+      d += (a - b) * (a - b);
+      n += b * b;
+    }
+    EXPECT_LT(std::sqrt(d / n), 0.01) << "step " << step;
+    EXPECT_GT(std::sqrt(d / n), 0.0) << "step " << step << ": the lattice was not used";
+  }
+}

@@ -115,7 +115,9 @@ solver: {grid: [6, 6, 6], directions: S4, sh_order: 1}
     const auto probe = field.probe(p, {}, 4);
     for (int k = 0; k < field.bands(); ++k) {
       const double exact = desc.intensity_w_sr[k] * lattice;
-      EXPECT_NEAR(probe.direct_scalar[k] / exact, 1.0, 1e-4) << "at " << p.transpose() << " band " << k;
+      // The light field sums copies out to kFrameLampImageDepth (7) optical
+      // depths; in this small absorbing slab the rest add 2-4e-4.
+      EXPECT_NEAR(probe.direct_scalar[k] / exact, 1.0, 6e-4) << "at " << p.transpose() << " band " << k;
       EXPECT_NEAR(probe.e_scalar[k], probe.direct_scalar[k], 1e-12) << "no scattering, no diffuse light";
     }
   }
