@@ -410,6 +410,17 @@ double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const 
     }
     if (shown > 0.0 && std::isfinite(t_surface))
       total += beta * shown * transmittance(w, p, p + t_surface * dir, rng);
+    // Russian roulette once the path is long: after this segment's next
+    // events, not before them. A bounce guided toward a lamp carries a small
+    // weight exactly when its segment passes close to the lamp, where the
+    // lamp's in-scattering along it grows as 1 / distance; rouletting first
+    // raised that weight to 0.3 in the rare survivor and made fireflies
+    // (turbid_plume's frame: relative standard error 98 %, docs/tradeoff.md).
+    if (depth > 4) {
+      const double q = std::min(1.0, beta / 0.3);
+      if (q <= 0.0 || rng.uniform() >= q) return total;
+      beta /= q;
+    }
     // Delta tracking to the next real collision.
     double t = 0.0;
     bool collided = false;
@@ -463,12 +474,6 @@ double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const 
       if (guide > 0.0) beta *= cosine / kPi / mixture_density(band, end.q, dir, cosine / kPi, guide);
       p = end.q;
       if (end.kind == End::seabed) p.z() = std::max(p.z(), lo_.z() + 1e-7);
-    }
-    // Russian roulette once the path is long.
-    if (depth > 4) {
-      const double q = std::min(1.0, beta / 0.3);
-      if (q <= 0.0 || rng.uniform() >= q) return total;
-      beta /= q;
     }
     if (beta <= 0.0) return total;
   }
