@@ -115,17 +115,17 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
   constexpr float kSurfaceAgree = 0.02f;
   const int ss = std::max(1, options.surface_step);
   const LatticeAxis sx(w, ss), sy(h, ss);
-  std::vector<solver::RayEnd> ends(ss > 1 ? pixels : 0);
+  // Each pixel's stop from the first pass, reused by the lattice and by
+  // pixels that light themselves (no ray is traced twice).
+  std::vector<solver::RayStop> stops(ss > 1 ? pixels : 0);
   std::vector<float> node_end(ss > 1 ? std::size_t(sx.n) * sy.n * st : 0);
   if (ss > 1) {
     parallel_rows(h, workers, [&](int y, int worker) {
       const auto t0 = Clock::now();
       for (int x = 0; x < w; ++x) {
         const std::size_t px = std::size_t(y) * w + x;
-        const solver::RayStop stop = field.trace(origin, ray(px));
-        length[px] = static_cast<float>(stop.t);
-        ends[px] = stop.end;
-        f.object[px] = stop.object;
+        stops[px] = field.trace(origin, ray(px));
+        length[px] = static_cast<float>(stops[px].t);
       }
       spent[std::size_t(worker)].surfaces += since(t0);
     });
@@ -134,7 +134,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
       for (int i = 0; i < sx.n; ++i) {
         const std::size_t px = std::size_t(sy.pixel(j)) * w + sx.pixel(i);
         const Eigen::Vector3d d = ray(px);
-        field.end_radiance(field.trace(origin, d), d,
+        field.end_radiance(stops[px], d,
                            std::span<float>(node_end.data() + (std::size_t(j) * sx.n + i) * st, std::size_t(st)));
       }
       spent[std::size_t(worker)].surfaces += since(t0);
@@ -168,7 +168,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
         for (int yy = sy.pixel(j); agree && yy <= sy.pixel(j1); ++yy)
           for (int xx = sx.pixel(i); agree && xx <= sx.pixel(i1); ++xx) {
             const std::size_t c = std::size_t(yy) * w + xx;
-            agree = ends[c] == ends[px] && f.object[c] == f.object[px];
+            agree = stops[c].end == stops[px].end && stops[c].object == stops[px].object;
           }
         float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
         for (int c = 0; agree && c < 4; ++c) {
@@ -179,9 +179,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
           hi = std::max(hi, sum);
         }
         agree = agree && hi <= 1.25f * lo;
-        stop.t = length[px];
-        stop.end = ends[px];
-        stop.object = f.object[px];
+        stop = stops[px];
         if (agree) {
           const float wq[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
           for (int k = 0; k < st; ++k) {
@@ -190,8 +188,6 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
             end[k] = v;
           }
           lit = true;
-        } else {
-          stop = field.trace(origin, d);
         }
       } else {
         stop = field.trace(origin, d);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "murk/core/scene/scene_loader.h"
 #include "murk/core/solver/solver.h"
@@ -119,13 +120,10 @@ TEST(Renderer, RipplesShadeTheSeabed) {
   EXPECT_GT(roughness(rippled), 3.0 * roughness(flat));
 }
 
-TEST(Renderer, LatticeInScatteringMatchesEveryPixel) {
-  // The light scattered into the rays (here mostly the vehicle lamps' veil)
-  // computed on a lattice (the default: about 80 points across, here every
-  // 2 pixels; and every 4) and interpolated with the rays' lengths, against
-  // every pixel: the cable's and the rock's edges are where neighbours' rays
-  // end at different depths.
-  const auto vol = solve_text(R"(
+// A cable and a rock on sand under a vehicle spot, and one more light: the
+// scene of the lattice tests (silhouettes, shadows and ray-length jumps).
+std::string cable_and_rock(const std::string& second_light) {
+  return R"(
 domain: {size: [8, 6, 4], origin: [-4, -3, 0], lateral: periodic}
 water: {preset: coastal}
 seabed: {albedo: sand}
@@ -134,9 +132,18 @@ objects: [{type: cable, points: [[-4, -0.3, 0.06], [0, 0.1, 0.06], [4, 0.3, 0.06
 vehicle: {position: [0, 0, 1.5]}
 lights:
   - {type: spot, mount: vehicle, offset: [0.4, 0.3, -0.15], aim: [0.2, -0.1, -1], inner_deg: 30, outer_deg: 50, power_w: 20, spectrum: white_led}
-  - {type: spot, mount: vehicle, offset: [0.4, -0.3, -0.15], aim: [0.2, 0.1, -1], inner_deg: 30, outer_deg: 50, power_w: 20, spectrum: white_led}
-solver: {quality: fast, grid: [16, 12, 8]}
-)");
+)" + second_light + "solver: {quality: fast, grid: [16, 12, 8]}\n";
+}
+
+TEST(Renderer, LatticeInScatteringMatchesEveryPixel) {
+  // The light scattered into the rays (here mostly the vehicle lamps' veil)
+  // computed on a lattice (the default: about 80 points across, here every
+  // 2 pixels; and every 4) and interpolated with the rays' lengths, against
+  // every pixel: the cable's and the rock's edges are where neighbours' rays
+  // end at different depths.
+  const auto vol = solve_text(cable_and_rock(
+      "  - {type: spot, mount: vehicle, offset: [0.4, -0.3, -0.15], aim: [0.2, 0.1, -1], inner_deg: 30, outer_deg: 50, "
+      "power_w: 20, spectrum: white_led}\n"));
   const solver::LightField field(vol);
   const render::Camera camera(render::Intrinsics::from_fov(160, 120, 80.0), true);
   const render::PixelRays rays(camera);
@@ -169,18 +176,7 @@ TEST(Renderer, SurfaceLightingLatticeMatchesEveryPixel) {
   // similar distances. Against lighting every pixel: the same objects and
   // depths, and radiance off by little, also along the cable, the rock and
   // the shadows the two spots cast.
-  const auto vol = solve_text(R"(
-domain: {size: [8, 6, 4], origin: [-4, -3, 0], lateral: periodic}
-water: {preset: coastal}
-seabed: {albedo: sand}
-objects: [{type: cable, points: [[-4, -0.3, 0.06], [0, 0.1, 0.06], [4, 0.3, 0.06]], radius: 0.06, albedo: 0.05},
-          {type: rock, center: [0.8, -0.6, 0.3], radius: 0.3, albedo: rock}]
-vehicle: {position: [0, 0, 1.5]}
-lights:
-  - {type: spot, mount: vehicle, offset: [0.4, 0.3, -0.15], aim: [0.2, -0.1, -1], inner_deg: 30, outer_deg: 50, power_w: 20, spectrum: white_led}
-  - {type: point, position: [-1, 1, 3], power_w: 50, spectrum: incandescent}
-solver: {quality: fast, grid: [16, 12, 8]}
-)");
+  const auto vol = solve_text(cable_and_rock("  - {type: point, position: [-1, 1, 3], power_w: 50, spectrum: incandescent}\n"));
   const solver::LightField field(vol);
   const render::Camera camera(render::Intrinsics::from_fov(160, 120, 80.0), true);
   const render::PixelRays rays(camera);
