@@ -23,6 +23,8 @@ void usage(std::ostream& os) {
         "                        frames along a trajectory with ground truth and a contact sheet\n"
         "  reference SCENE --at x,y,z [--paths N | --stderr REL] [--json]\n"
         "                        Monte Carlo reference irradiances, with standard errors\n"
+        "  reference SCENE --camera RENDER.yaml [--frame I] -o OUT.exr\n"
+        "                        a Monte Carlo reference camera frame, with standard errors\n"
         "  help                  this text\n";
 }
 }  // namespace

@@ -22,8 +22,9 @@ add_library(murk_api api/call_guard.cpp api/worker_pool.cpp api/volume_service.c
             api/stats_service.cpp api/server.cpp)
 add_library(murk::api ALIAS murk_api)
 target_include_directories(murk_api PUBLIC ${MURK_INCLUDE_ROOT})
+find_package(absl CONFIG REQUIRED)  # names the status codes in the call log
 target_link_libraries(murk_api PUBLIC murk::conversion murk::store gRPC::grpc++ PRIVATE gRPC::grpc++_reflection
-                      murk::warnings)
+                      absl::status murk::warnings)
 
 add_executable(murk-server main.cpp)
 target_link_libraries(murk-server PRIVATE murk::api murk::warnings)

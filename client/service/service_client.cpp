@@ -1,5 +1,7 @@
 #include "murk/client/service/service_client.h"
 
+#include <absl/status/status.h>
+
 #include "grpc/health/v1/health.grpc.pb.h"
 
 #include <chrono>
@@ -7,20 +9,10 @@
 
 namespace murk::client {
 
-const char* RpcError::code_name(grpc::StatusCode c) {
-  switch (c) {
-    case grpc::OK: return "OK";
-    case grpc::CANCELLED: return "CANCELLED";
-    case grpc::INVALID_ARGUMENT: return "INVALID_ARGUMENT";
-    case grpc::DEADLINE_EXCEEDED: return "DEADLINE_EXCEEDED";
-    case grpc::NOT_FOUND: return "NOT_FOUND";
-    case grpc::RESOURCE_EXHAUSTED: return "RESOURCE_EXHAUSTED";
-    case grpc::FAILED_PRECONDITION: return "FAILED_PRECONDITION";
-    case grpc::UNAUTHENTICATED: return "UNAUTHENTICATED";
-    case grpc::UNAVAILABLE: return "UNAVAILABLE";
-    case grpc::INTERNAL: return "INTERNAL";
-    default: return "UNKNOWN";
-  }
+// gRPC's status codes are the canonical codes, which Abseil (a dependency of
+// gRPC) names.
+std::string RpcError::code_name(grpc::StatusCode c) {
+  return absl::StatusCodeToString(static_cast<absl::StatusCode>(c));
 }
 
 ServiceClient::ServiceClient(ClientOptions options) : options_(std::move(options)) {

@@ -42,7 +42,7 @@ class RpcError : public std::runtime_error {
       : std::runtime_error(what + ": " + code_name(s.error_code()) + ": " + s.error_message()), status_(s) {}
   grpc::StatusCode code() const { return status_.error_code(); }
   const grpc::Status& status() const { return status_; }
-  static const char* code_name(grpc::StatusCode c);
+  static std::string code_name(grpc::StatusCode c);
 
  private:
   grpc::Status status_;

@@ -1,5 +1,7 @@
 #include "murk/server/api/call_guard.h"
 
+#include <absl/status/status.h>
+
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -12,22 +14,6 @@ namespace murk::server {
 
 namespace {
 std::atomic<std::uint64_t> g_next_id{1};
-
-const char* code_name(grpc::StatusCode c) {
-  switch (c) {
-    case grpc::OK: return "OK";
-    case grpc::CANCELLED: return "CANCELLED";
-    case grpc::INVALID_ARGUMENT: return "INVALID_ARGUMENT";
-    case grpc::DEADLINE_EXCEEDED: return "DEADLINE_EXCEEDED";
-    case grpc::NOT_FOUND: return "NOT_FOUND";
-    case grpc::RESOURCE_EXHAUSTED: return "RESOURCE_EXHAUSTED";
-    case grpc::FAILED_PRECONDITION: return "FAILED_PRECONDITION";
-    case grpc::UNAUTHENTICATED: return "UNAUTHENTICATED";
-    case grpc::UNAVAILABLE: return "UNAVAILABLE";
-    case grpc::INTERNAL: return "INTERNAL";
-    default: return "OTHER";
-  }
-}
 
 // Only printable ASCII, at most 64 characters: the id goes into logs.
 std::string clean_id(const grpc::string_ref& v) {
@@ -116,8 +102,10 @@ grpc::Status CallGuard::run(const std::function<grpc::Status()>& body, const std
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
     char buf[64];
     std::snprintf(buf, sizeof buf, ",\"ms\":%.1f", ms);
+    // gRPC's status codes are the canonical codes, which Abseil names.
+    const std::string code = absl::StatusCodeToString(static_cast<absl::StatusCode>(status.error_code()));
     std::string fields = "\"request_id\":" + Log::quote(id_) + ",\"method\":" + Log::quote(method_) +
-                         ",\"code\":" + Log::quote(code_name(status.error_code())) + buf;
+                         ",\"code\":" + Log::quote(code) + buf;
     if (!status.ok()) fields += ",\"error\":" + Log::quote(status.error_message());
     if (detail) {
       const std::string d = detail();
