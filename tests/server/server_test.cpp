@@ -1,6 +1,7 @@
 // The service end to end on loopback: create, watch, render (frames equal
 // `murk render`'s files byte for byte), restart, bad requests and their codes,
-// deadlines and cancellation, TLS and the bearer token, kill -9 mid-solve.
+// deadlines and cancellation, reflection, TLS and the bearer token, kill -9
+// mid-solve.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -12,7 +13,12 @@
 #include <fstream>
 #include <sstream>
 #include <random>
+#include <set>
 #include <thread>
+
+#include <google/protobuf/unknown_field_set.h>
+#include <grpcpp/generic/generic_stub.h>
+#include <grpcpp/grpcpp.h>
 
 #include "murk/client/service/service_client.h"
 #include "murk/core/image/image_io.h"
@@ -313,6 +319,70 @@ TEST(Server, BadRequestsGetTheirCodes) {
   // Not UTF-8: gRPC itself refuses to decode the message.
   EXPECT_EQ(code_of([&] { c.create_volume(std::string("domain: \xff\xfe")); }), grpc::INTERNAL);
   EXPECT_TRUE(c.healthy());
+  fs::remove_all(dir);
+}
+
+// Server reflection (what grpcurl and grpc_cli use) lists every service. Its
+// .proto is not installed, so the messages are written and read on the wire:
+// ServerReflectionRequest field 7 is list_services; the response's field 6 is
+// a ListServiceResponse whose repeated field 1 is a ServiceResponse, name = 1.
+std::set<std::string> reflected_services(int port) {
+  grpc::GenericStub stub(grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials()));
+  grpc::ClientContext ctx;
+  ctx.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(20));
+  grpc::CompletionQueue cq;
+  const auto call = stub.PrepareCall(&ctx, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &cq);
+  // Each step's completion, in order: tags 1, 2, ...
+  std::intptr_t next = 0;
+  auto done = [&] {
+    void* tag = nullptr;
+    bool ok = false;
+    const bool got = cq.Next(&tag, &ok);
+    return got && ok && reinterpret_cast<std::intptr_t>(tag) == ++next;
+  };
+  call->StartCall(reinterpret_cast<void*>(1));
+  EXPECT_TRUE(done()) << "start";
+  grpc::Slice request(std::string("\x3a\x01*", 3));  // field 7, length 1: list_services = "*"
+  call->Write(grpc::ByteBuffer(&request, 1), reinterpret_cast<void*>(2));
+  EXPECT_TRUE(done()) << "write";
+  grpc::ByteBuffer reply;
+  call->Read(&reply, reinterpret_cast<void*>(3));
+  EXPECT_TRUE(done()) << "read";
+  call->WritesDone(reinterpret_cast<void*>(4));
+  EXPECT_TRUE(done()) << "writes done";
+  grpc::Status status;
+  call->Finish(&status, reinterpret_cast<void*>(5));
+  EXPECT_TRUE(done()) << "finish";
+  EXPECT_TRUE(status.ok()) << status.error_message();
+  std::vector<grpc::Slice> slices;
+  EXPECT_TRUE(reply.Dump(&slices).ok());
+  std::string bytes;
+  for (const auto& sl : slices) bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
+  using google::protobuf::UnknownFieldSet;
+  // The length-delimited fields numbered `number` of a message.
+  auto fields = [](const std::string& message, int number) {
+    std::vector<std::string> out;
+    UnknownFieldSet set;
+    if (!set.ParseFromString(message)) return out;
+    for (int i = 0; i < set.field_count(); ++i)
+      if (set.field(i).number() == number && set.field(i).type() == google::protobuf::UnknownField::TYPE_LENGTH_DELIMITED)
+        out.push_back(set.field(i).length_delimited());
+    return out;
+  };
+  std::set<std::string> names;
+  for (const auto& list : fields(bytes, 6))
+    for (const auto& service : fields(list, 1))
+      for (const auto& name : fields(service, 1)) names.insert(name);
+  return names;
+}
+
+TEST(Server, ReflectionListsEveryService) {
+  const std::string dir = temp_dir("reflection");
+  server::Server server(options(dir));
+  const std::set<std::string> names = reflected_services(server.port());
+  for (const char* service : {"murk.v1.VolumeService", "murk.v1.RenderService", "murk.v1.StatsService",
+                              "grpc.health.v1.Health", "grpc.reflection.v1alpha.ServerReflection"})
+    EXPECT_EQ(names.count(service), 1u) << service << " not among the " << names.size() << " services reflected";
   fs::remove_all(dir);
 }
 
