@@ -23,10 +23,12 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "murk/core/reference/light_tracer.h"
 #include "murk/core/reference/path_tracer.h"
 #include "murk/core/reference/reference_frame.h"
 #include "murk/core/render/frame_maker.h"
@@ -219,8 +221,11 @@ Errors compare(const Reference& ref, const spectral::Wavelengths& ref_wl, const 
       bed_sum[0] += sd, bed_sum[1] += sr, bed_var += sv, ++bed_n;
     }
   }
-  e.frame = frame.corrected();
-  e.frame_raw = frame.raw();
+  // No frame reference (--seabed-only): no frame figures.
+  const double none = f.pixels.empty() ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+  e.frame = frame.corrected() + none;
+  e.frame_raw = frame.raw() + none;
+  e.contrast += none;
   e.frame_bias = bias_ref > 0 ? bias_dom / bias_ref - 1.0 : 0.0;
   // Cable-to-seabed contrast (band sums): 1 - L_cable / L_seabed, what a tracker sees.
   if (cable_n > 0 && bed_n > 0) {
@@ -285,6 +290,12 @@ int main(int argc, char** argv) {
   bool quick = false;
   double reference_seconds = 60.0;
   long long probe_paths = 40000;
+  // The seabed reference from photons traced forward from the lamps
+  // (reference::forward_downwelling) instead of paths traced back from the
+  // points; and the seabed alone, without the frame (turbid_plume, whose frame
+  // reference does not converge: docs/tradeoff.md).
+  bool forward_seabed = false, seabed_only = false;
+  long long photons = 8000000;
   std::vector<int> ref_bands = {2, 5, 8};  // 440, 500, 560 nm of the example scenes' 11 bands
   std::vector<std::string> only;
   for (int i = 1; i < argc; ++i) {
@@ -295,12 +306,16 @@ int main(int argc, char** argv) {
     else if (a == "--scenes" && v) only = split(argv[++i]);
     else if (a == "--reference-seconds" && v) reference_seconds = std::atof(argv[++i]);
     else if (a == "--probe-paths" && v) probe_paths = std::atoll(argv[++i]);
+    else if (a == "--forward-seabed") forward_seabed = true;
+    else if (a == "--photons" && v) photons = std::atoll(argv[++i]);
+    else if (a == "--seabed-only") seabed_only = true;
     else if (a == "--bands" && v) {
       ref_bands.clear();
       for (const auto& b : split(argv[++i])) ref_bands.push_back(std::stoi(b));
     } else {
       std::cerr << "usage: tradeoff [--out DIR] [--quick] [--scenes A,B] [--reference-seconds S] "
-                   "[--probe-paths N] [--bands I,J,K]\n";
+                   "[--probe-paths N] [--bands I,J,K]\n"
+                   "                [--forward-seabed [--photons N]] [--seabed-only]\n";
       return 2;
     }
   }
@@ -363,33 +378,49 @@ int main(int argc, char** argv) {
                                                        lo.y() + size.y() * (0.25 + 0.25 * j), lo.z()));
     std::string key = sc.name + "_" + std::to_string(int(reference_seconds)) + "s_" + std::to_string(probe_paths);
     for (int b : ref_bands) key += "_" + std::to_string(b);
+    if (forward_seabed) key += "_forward" + std::to_string(photons) + "_r10";
+    if (seabed_only) key += "_seabed";
     const std::string cache = out_dir + "/cache/" + key + ".bin";
     if (!load_cache(cache, ref)) {
-      // Two pilot passes time the paths (less the set-up, which both pay); the
-      // frame then gets the power of two that fills the budget.
-      reference::FrameOptions fo;
-      fo.bands = ref_bands;
-      fo.pixels = pixels;
-      fo.seed = 99;
-      fo.paths_per_pixel = 1;
-      reference::reference_frame(base, pose, camera, mount, fo);  // first touches
-      fo.paths_per_pixel = 4;
-      const double t4 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
-      fo.paths_per_pixel = 20;
-      const double t20 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
-      const double per_path = std::max(1e-6 * reference_seconds, (t20 - t4) / 16.0);
-      long long n = 16;
-      while (t4 + per_path * double(2 * n) <= reference_seconds && n < (1 << 24)) n *= 2;
-      fo.paths_per_pixel = int(n);
-      fo.seed = 1;
-      ref.frame = reference::reference_frame(base, pose, camera, mount, fo);
+      if (!seabed_only) {
+        // Two pilot passes time the paths (less the set-up, which both pay); the
+        // frame then gets the power of two that fills the budget.
+        reference::FrameOptions fo;
+        fo.bands = ref_bands;
+        fo.pixels = pixels;
+        fo.seed = 99;
+        fo.paths_per_pixel = 1;
+        reference::reference_frame(base, pose, camera, mount, fo);  // first touches
+        fo.paths_per_pixel = 4;
+        const double t4 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
+        fo.paths_per_pixel = 20;
+        const double t20 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
+        const double per_path = std::max(1e-6 * reference_seconds, (t20 - t4) / 16.0);
+        long long n = 16;
+        while (t4 + per_path * double(2 * n) <= reference_seconds && n < (1 << 24)) n *= 2;
+        fo.paths_per_pixel = int(n);
+        fo.seed = 1;
+        ref.frame = reference::reference_frame(base, pose, camera, mount, fo);
+      }
       const auto t0 = Clock::now();
-      for (const auto& p : ref.seabed_points) {
-        reference::ReferenceOptions po;
-        po.paths = probe_paths;
-        const auto r = reference::reference_probe(base, p, {}, po);
-        ref.seabed_e.insert(ref.seabed_e.end(), r.e_down.mean.begin(), r.e_down.mean.end());
-        ref.seabed_se.insert(ref.seabed_se.end(), r.e_down.stderr_.begin(), r.e_down.stderr_.end());
+      if (forward_seabed) {
+        reference::ForwardOptions fw;
+        fw.photons = photons;
+        // Disks of 10 cm: clear of the objects (clear_seabed_point keeps 15 cm),
+        // small against the seabed field's scale of metres (bias ~0.1 %).
+        fw.radius_m = 0.1;
+        for (const auto& e : reference::forward_downwelling(base, ref.seabed_points, fw)) {
+          ref.seabed_e.insert(ref.seabed_e.end(), e.mean.begin(), e.mean.end());
+          ref.seabed_se.insert(ref.seabed_se.end(), e.stderr_.begin(), e.stderr_.end());
+        }
+      } else {
+        for (const auto& p : ref.seabed_points) {
+          reference::ReferenceOptions po;
+          po.paths = probe_paths;
+          const auto r = reference::reference_probe(base, p, {}, po);
+          ref.seabed_e.insert(ref.seabed_e.end(), r.e_down.mean.begin(), r.e_down.mean.end());
+          ref.seabed_se.insert(ref.seabed_se.end(), r.e_down.stderr_.begin(), r.e_down.stderr_.end());
+        }
       }
       ref.probe_seconds = since(t0);
       save_cache(cache, ref);
@@ -400,7 +431,8 @@ int main(int argc, char** argv) {
                  "probes %.1f s; %zu cable pixels\n",
                  sc.name.c_str(), ref.frame.paths_per_pixel, ref.frame.width, ref.frame.bands,
                  ref.frame.relative_stderr(), ref.frame.relative_stderr() * std::sqrt(double(ref.frame.paths_per_pixel)),
-                 ref.frame.seconds, ref.probe_seconds, ref.frame.pixels.size() - std::size_t(ref.lattice_pixels));
+                 ref.frame.seconds, ref.probe_seconds,
+                 ref.frame.pixels.empty() ? std::size_t(0) : ref.frame.pixels.size() - std::size_t(ref.lattice_pixels));
 
     {
       char l[256];
@@ -473,7 +505,7 @@ int main(int argc, char** argv) {
       YAML::Node n = YAML::Load(base_yaml);
       n["solver"]["quality"] = q;
       const Row r = run("preset", q, YAML::Dump(n), [](solver::SolverSettings&) {});
-      if (std::string(q) == "default") {
+      if (std::string(q) == "default" && !seabed_only) {
         // Equal error: the reference's own error falls as s1 / sqrt(N).
         const double s1 = ref.frame.relative_stderr() * std::sqrt(double(ref.frame.paths_per_pixel));
         equal.push_back({sc.name, r.err.frame, ref.frame.seconds / (double(ref.frame.paths_per_pixel) * values),
@@ -512,10 +544,16 @@ int main(int argc, char** argv) {
   md << "| scene | sweep | setting | solve s | render s (320x240) | memory MiB | frame RMSE | seabed E_d RMSE | "
         "contrast error |\n|---|---|---|---|---|---|---|---|---|\n";
   char line[512];
+  auto percent = [](double v) {
+    if (!std::isfinite(v)) return std::string("–");
+    char b[32];
+    std::snprintf(b, sizeof b, "%.1f %%", 100 * v);
+    return std::string(b);
+  };
   for (const auto& r : rows) {
-    std::snprintf(line, sizeof line, "| %s | %s | %s | %.2f | %.3f | %.0f | %.1f %% | %.1f %% | %.1f %% |\n",
-                  r.scene.c_str(), r.sweep.c_str(), r.setting.c_str(), r.solve_s, r.render_s, r.memory_mib,
-                  100 * r.err.frame, 100 * r.err.seabed, 100 * r.err.contrast);
+    std::snprintf(line, sizeof line, "| %s | %s | %s | %.2f | %.3f | %.0f | %s | %s | %s |\n", r.scene.c_str(),
+                  r.sweep.c_str(), r.setting.c_str(), r.solve_s, r.render_s, r.memory_mib, percent(r.err.frame).c_str(),
+                  percent(r.err.seabed).c_str(), percent(r.err.contrast).c_str());
     md << line;
   }
   md << "\n| scene | reference paths/pixel | pixels x bands | frame relative s.e. | per path | frame s | probes s "

@@ -153,7 +153,7 @@ Tracer::Tracer(const scene::SceneDesc& s, const Eigen::Matrix3d& world_from_vehi
                                   : lamp->position;
       const Vec3 axis =
           on_vehicle ? Vec3((world_from_vehicle * lamp->direction).normalized()) : lamp->direction;
-      lamps_.push_back({pos, axis, lamp});
+      lamps_.push_back({pos, axis, lamp, scene::lamp_solid_angle(*lamp)});
     } else if (const auto* sun = std::get_if<scene::SunDesc>(&l.light)) {
       sun_ = sun;
       sun_w_ = solver::sun_in_water(*sun, bounds_);
@@ -387,6 +387,93 @@ Tracer::End Tracer::end_of(int band, const Vec3& p, const Vec3& dir, double t_en
   return e;
 }
 
+Tracer::Collision Tracer::next_collision(const BandWater& w, const Vec3& p, const Vec3& dir, double t_max,
+                                         Rng& rng) const {
+  // Delta tracking against the majorant.
+  Collision c;
+  for (;;) {
+    c.t -= std::log(1.0 - rng.uniform()) / w.majorant;
+    if (c.t >= t_max) return c;
+    c.y = wrap(p + c.t * dir);
+    w.coefficients(c.y, c.a, c.b, c.b_water);
+    if (rng.uniform() * w.majorant < c.a + c.b) {
+      c.found = true;
+      return c;
+    }
+  }
+}
+
+double Tracer::emitted_flux(int band) const {
+  double flux = 0.0;
+  for (const auto& lamp : lamps_) flux += lamp.desc->intensity_w_sr[band] * lamp.solid_angle;
+  return flux;
+}
+
+void Tracer::trace_photon(int band, Rng& rng, int max_depth, const Flight& flight) const {
+  const double total = emitted_flux(band);
+  if (!(total > 0.0)) return;
+  // The lamp, in proportion to its flux I * (integral of its falloff).
+  double u = rng.uniform() * total;
+  const Lamp* lamp = &lamps_.back();
+  for (const auto& l : lamps_) {
+    const double f = l.desc->intensity_w_sr[band] * l.solid_angle;
+    if (u < f) {
+      lamp = &l;
+      break;
+    }
+    u -= f;
+  }
+  // A direction uniform in its cone (the sphere for a point lamp), weighted by
+  // the falloff there over the falloff's mean in the cone.
+  const double cos_outer = lamp->desc->spot ? std::cos(lamp->desc->outer_deg * kPi / 180.0) : -1.0;
+  const double cone = 2.0 * kPi * (1.0 - cos_outer);
+  Vec3 dir = around(lamp->axis, 1.0 - rng.uniform() * (1.0 - cos_outer), rng.uniform());
+  double w = lamp->desc->falloff(dir.dot(lamp->axis)) * cone / lamp->solid_angle;
+  Vec3 p = lamp->pos;
+  const BandWater& water = water_[static_cast<std::size_t>(band)];
+  for (int depth = 0; depth < max_depth && w > 0.0; ++depth) {
+    int exit_axis = -1;
+    std::optional<scene::Hit> hit;
+    const double t_surface = segment_end(p, dir, exit_axis, hit);
+    if (!std::isfinite(t_surface)) return;  // level in a periodic slab: never ends
+    const Collision c = next_collision(water, p, dir, t_surface, rng);
+    flight(p, dir, c.found ? c.t : t_surface, w);
+    if (c.found) {
+      w *= c.b / (c.a + c.b);
+      const bool mineral = rng.uniform() * c.b >= c.b_water;
+      const optics::PhaseFunction& phase = mineral ? water.mineral : water.part_at(c.y.z()).phase;
+      dir = around(dir, phase.sample_mu(rng.uniform()), rng.uniform());
+      p = c.y;
+    } else {
+      const End end = end_of(band, p, dir, t_surface, hit, exit_axis);
+      if (end.kind == End::none) return;
+      if (end.kind == End::top) {
+        if (!bounds_.water_surface ||
+            rng.uniform() >= solver::fresnel_reflectance(dir.z(), bounds_.water_index, 1.0))
+          return;
+        dir.z() = -dir.z();
+        p = end.q;
+        p.z() = std::min(p.z(), hi_.z() - 1e-9);
+        continue;
+      }
+      // Lambertian about the shading normal (the seabed's ripples), as the
+      // backward paths shade it: what a flat seabed receives, times its
+      // cosine to the rippled surface over the cosine to the flat one.
+      w *= end.albedo;
+      if (end.kind == End::seabed) w *= std::max(0.0, -dir.dot(end.normal)) / std::max(1e-12, -dir.z());
+      dir = around(end.normal, std::sqrt(rng.uniform()), rng.uniform());
+      if (end.kind == End::seabed && dir.z() <= 0.0) return;  // into the sand
+      p = end.q;
+      if (end.kind == End::seabed) p.z() = std::max(p.z(), lo_.z() + 1e-7);
+    }
+    if (depth > 4) {
+      const double q = std::min(1.0, w / 0.3);
+      if (rng.uniform() >= q) return;
+      w /= q;
+    }
+  }
+}
+
 double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const {
   const BandWater& w = water_[static_cast<std::size_t>(band)];
   double beta = 1.0, total = 0.0;
@@ -421,22 +508,10 @@ double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const 
       if (q <= 0.0 || rng.uniform() >= q) return total;
       beta /= q;
     }
-    // Delta tracking to the next real collision.
-    double t = 0.0;
-    bool collided = false;
-    double a = 0, b = 0, b_water = 0;
-    Vec3 y;
-    for (;;) {
-      t -= std::log(1.0 - rng.uniform()) / w.majorant;
-      if (t >= t_surface) break;
-      y = wrap(p + t * dir);
-      w.coefficients(y, a, b, b_water);
-      if (rng.uniform() * w.majorant < a + b) {
-        collided = true;
-        break;
-      }
-    }
-    if (collided) {
+    const Collision c = next_collision(w, p, dir, t_surface, rng);
+    const double a = c.a, b = c.b, b_water = c.b_water;
+    const Vec3& y = c.y;
+    if (c.found) {
       beta *= b / (a + b);
       const bool mineral = rng.uniform() * b >= b_water;
       const optics::PhaseFunction& phase = mineral ? w.mineral : w.part_at(y.z()).phase;

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -140,10 +141,25 @@ class Tracer {
   Vec3 sample_first_direction(int band, const Vec3& y, Rng& rng) const;
   double first_direction_density(int band, const Vec3& y, const Vec3& dir) const;
 
+  // Forward: one photon from the lamps, traced as the light travels (delta
+  // tracking, the phase functions, Lambertian surfaces, the Fresnel top, open
+  // and periodic sides, Russian roulette). A lamp is drawn in proportion to
+  // its flux, a direction uniformly within its cone, weighted by its falloff.
+  // Calls flight(from, dir, length, weight) for every straight flight, weight
+  // the photon's throughput: a photon carries emitted_flux(band) / N of N.
+  // The sun is not emitted (photons_cover_lights says whether any is).
+  using Flight = std::function<void(const Vec3& from, const Vec3& dir, double length, double weight)>;
+  void trace_photon(int band, Rng& rng, int max_depth, const Flight& flight) const;
+  double emitted_flux(int band) const;  // W, every lamp
+  bool photons_cover_lights() const { return sun_ == nullptr; }
+  // p moved into the domain through its periodic sides (unchanged when open).
+  Vec3 wrap(Vec3 p) const;
+
  private:
   struct Lamp {
     Vec3 pos, axis;
     const scene::LampDesc* desc;
+    double solid_angle;  // of its falloff, sr (scene::lamp_solid_angle)
   };
   template <class F>
   void each_lamp_beam(int band, const Vec3& y, Rng& rng, bool all_copies, F&& f) const;
@@ -194,8 +210,15 @@ class Tracer {
   End end_of(int band, const Vec3& p, const Vec3& dir, double t_end,
              const std::optional<scene::Hit>& hit, int exit_axis) const;
   bool periodic() const { return bounds_.periodic_x; }
-  Vec3 wrap(Vec3 p) const;
   double transmittance(const BandWater& w, const Vec3& from, const Vec3& to, Rng& rng) const;
+  // The next real collision along p + t dir before t_max, if any: where, and
+  // the water's coefficients there.
+  struct Collision {
+    bool found = false;
+    double t = 0.0, a = 0.0, b = 0.0, b_water = 0.0;
+    Vec3 y = Vec3::Zero();
+  };
+  Collision next_collision(const BandWater& w, const Vec3& p, const Vec3& dir, double t_max, Rng& rng) const;
   // The seabed's shading normal at (x, y): flat, or the ripples' (as the renderer shades them).
   Vec3 seabed_normal(const Vec3& q) const;
 
