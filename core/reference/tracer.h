@@ -1,6 +1,7 @@
 #pragma once
 // The engine the reference estimates share: one backward path at a time
-// through the scene, per band. Free paths by delta tracking against a per-band
+// through the scene, per band (and, for light_tracer.h, one photon forward
+// from the lamps: trace_photon). Free paths by delta tracking against a per-band
 // majorant; next-event estimation to every lamp (and its periodic images) and
 // the sun at each collision and surface hit; Lambertian seabed (shaded by its
 // ripples, as the renderer shades it) and objects; a Fresnel water surface;
