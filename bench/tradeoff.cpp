@@ -221,11 +221,11 @@ Errors compare(const Reference& ref, const spectral::Wavelengths& ref_wl, const 
       bed_sum[0] += sd, bed_sum[1] += sr, bed_var += sv, ++bed_n;
     }
   }
-  // No frame reference (--seabed-only): no frame figures.
-  const double none = f.pixels.empty() ? std::numeric_limits<double>::quiet_NaN() : 0.0;
-  e.frame = frame.corrected() + none;
-  e.frame_raw = frame.raw() + none;
-  e.contrast += none;
+  e.frame = frame.corrected();
+  e.frame_raw = frame.raw();
+  if (f.pixels.empty()) {  // no frame reference (--seabed-only): no frame figures
+    e.frame = e.frame_raw = e.contrast = std::numeric_limits<double>::quiet_NaN();
+  }
   e.frame_bias = bias_ref > 0 ? bias_dom / bias_ref - 1.0 : 0.0;
   // Cable-to-seabed contrast (band sums): 1 - L_cable / L_seabed, what a tracker sees.
   if (cable_n > 0 && bed_n > 0) {

@@ -135,6 +135,19 @@ lights:
 )" + second_light + "solver: {quality: fast, grid: [16, 12, 8]}\n";
 }
 
+// The lattice tests' view: 160 x 120 pixels, 80 degrees, a flat port, the
+// camera tilted 60 degrees from 1.5 m over the cable and the rock.
+struct LatticeView {
+  render::Camera camera{render::Intrinsics::from_fov(160, 120, 80.0), true};
+  render::PixelRays rays{camera};
+  render::Pose pose = [] {
+    render::Pose p;
+    p.position = Eigen::Vector3d(0, 0, 1.5);
+    return p;
+  }();
+  render::CameraMount mount{Eigen::Vector3d(0.3, 0, -0.1), 60.0};
+};
+
 TEST(Renderer, LatticeInScatteringMatchesEveryPixel) {
   // The light scattered into the rays (here mostly the vehicle lamps' veil)
   // computed on a lattice (the default: about 80 points across, here every
@@ -145,11 +158,8 @@ TEST(Renderer, LatticeInScatteringMatchesEveryPixel) {
       "  - {type: spot, mount: vehicle, offset: [0.4, -0.3, -0.15], aim: [0.2, 0.1, -1], inner_deg: 30, outer_deg: 50, "
       "power_w: 20, spectrum: white_led}\n"));
   const solver::LightField field(vol);
-  const render::Camera camera(render::Intrinsics::from_fov(160, 120, 80.0), true);
-  const render::PixelRays rays(camera);
-  render::Pose pose;
-  pose.position = Eigen::Vector3d(0, 0, 1.5);
-  const render::CameraMount mount{Eigen::Vector3d(0.3, 0, -0.1), 60.0};
+  const LatticeView v;
+  const auto& [camera, rays, pose, mount] = v;
   render::RenderOptions every;
   every.lattice = 1;
   const auto exact = render::render_bands(field, pose, rays, mount, every);
@@ -178,11 +188,8 @@ TEST(Renderer, SurfaceLightingLatticeMatchesEveryPixel) {
   // the shadows the two spots cast.
   const auto vol = solve_text(cable_and_rock("  - {type: point, position: [-1, 1, 3], power_w: 50, spectrum: incandescent}\n"));
   const solver::LightField field(vol);
-  const render::Camera camera(render::Intrinsics::from_fov(160, 120, 80.0), true);
-  const render::PixelRays rays(camera);
-  render::Pose pose;
-  pose.position = Eigen::Vector3d(0, 0, 1.5);
-  const render::CameraMount mount{Eigen::Vector3d(0.3, 0, -0.1), 60.0};
+  const LatticeView v;
+  const auto& [camera, rays, pose, mount] = v;
   const auto exact = render::render_bands(field, pose, rays, mount, render::RenderOptions{});
   for (int step : {2, 3}) {
     render::RenderOptions o;
