@@ -192,10 +192,8 @@ Vec3 Tracer::wrap(Vec3 p) const {
 
 Vec3 Tracer::seabed_normal(const Vec3& q) const {
   if (!scene_->seabed || !scene_->seabed->heightfield) return Vec3::UnitZ();
-  const auto& hf = *scene_->seabed->heightfield;
-  const double e = 1e-3 * hf.wavelength_m;
-  const double hx = (hf.height_at(q.x() + e, q.y()) - hf.height_at(q.x() - e, q.y())) / (2 * e);
-  const double hy = (hf.height_at(q.x(), q.y() + e) - hf.height_at(q.x(), q.y() - e)) / (2 * e);
+  double hx, hy;
+  scene_->seabed->heightfield->height_and_slope(q.x(), q.y(), hx, hy);
   return Vec3(-hx, -hy, 1.0).normalized();
 }
 

@@ -144,7 +144,7 @@ void keep_freed_memory() {
 RenderQuality render_quality(scene::Quality quality) {
   switch (quality) {
     case scene::Quality::fast:
-      return {20, 2, false};
+      return {20, 4, false};
     case scene::Quality::standard:
       return {80, 1, true};
     case scene::Quality::high:

@@ -100,112 +100,246 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
   const int workers = thread_count(options.threads);
   std::vector<RenderTimes> spent(static_cast<std::size_t>(workers));
 
+  // In-scattered light on a lattice of pixels, with its rate of change along
+  // the ray (computed once every ray's length is known).
+  std::vector<float> length(pixels);
+  const int step = lattice_step(options, w);
+  const LatticeAxis ax(w, step), ay(h, step);
+  const std::size_t nodes = std::size_t(ax.n) * ay.n;
+  std::vector<float> node_light(nodes * st), node_rate(nodes * st), node_length(nodes);
+  auto in_scattered = [&](std::size_t px, float* out, float* rate, RenderTimes& t) {
+    const Eigen::Vector3d d = ray(px);
+    const std::span<float> o(out, std::size_t(st)), r = rate ? std::span<float>(rate, std::size_t(st)) : std::span<float>();
+    std::fill(o.begin(), o.end(), 0.0f);
+    std::fill(r.begin(), r.end(), 0.0f);
+    const auto t0 = Clock::now();
+    field.add_stored_light(origin, d, length[px], o, r);
+    const auto t1 = Clock::now();
+    field.add_vehicle_veil(origin, d, length[px], o, r);
+    t.march += std::chrono::duration<double>(t1 - t0).count();
+    t.veil += since(t1);
+  };
+  auto light_lattice = [&] {
+    parallel_rows(ay.n, workers, [&](int j, int worker) {
+      for (int i = 0; i < ax.n; ++i) {
+        const std::size_t node = std::size_t(j) * ax.n + i;
+        const std::size_t px = std::size_t(ay.pixel(j)) * w + ax.pixel(i);
+        node_length[node] = length[px];
+        in_scattered(px, node_light.data() + node * st, node_rate.data() + node * st, spent[std::size_t(worker)]);
+      }
+    });
+  };
+  // The lattice cell of each column (and its upper end's weight), once per frame.
+  std::vector<int> light_i(static_cast<std::size_t>(w));
+  std::vector<float> light_fx(static_cast<std::size_t>(w));
+  for (int x = 0; x < w; ++x) ax.cell(x, light_i[std::size_t(x)], light_fx[std::size_t(x)]);
+  // A pixel's in-scattered light (st floats): the lattice's, moved to the
+  // pixel's ray length, or its own when too few corners have similar lengths.
+  auto light_at = [&](int x, int y, float* light, RenderTimes& t) {
+    const std::size_t px = std::size_t(y) * w + x;
+    int j;
+    float fy;
+    ay.cell(y, j, fy);
+    const int i = light_i[std::size_t(x)];
+    const float fx = light_fx[std::size_t(x)];
+    const int i1 = std::min(i + 1, ax.n - 1), j1 = std::min(j + 1, ay.n - 1);
+    const std::size_t corner[4] = {std::size_t(j) * ax.n + i, std::size_t(j) * ax.n + i1, std::size_t(j1) * ax.n + i,
+                                   std::size_t(j1) * ax.n + i1};
+    const float weight[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
+    const float len = length[px];
+    float total = 0.0f, usable = 0.0f;
+    for (int k = 0; k < st; ++k) light[k] = 0.0f;
+    for (int c = 0; c < 4; ++c) {
+      if (weight[c] <= 0.0f) continue;
+      total += weight[c];
+      const float dl = len - node_length[corner[c]];
+      if (std::abs(dl) > static_cast<float>(kDepthTolerance) * std::max(len, node_length[corner[c]])) continue;
+      usable += weight[c];
+      // Restricted: the compiler may then vectorise across the bands.
+      const float* __restrict a = node_light.data() + corner[c] * st;
+      const float* __restrict r = node_rate.data() + corner[c] * st;
+      float* __restrict l = light;
+      const float wc = weight[c];
+      for (int k = 0; k < st; ++k) l[k] += wc * (a[k] + dl * r[k]);
+    }
+    if (usable >= 0.25f * total) {
+      const float norm = 1.0f / usable;
+      for (int k = 0; k < st; ++k) light[k] *= norm;
+    } else {
+      in_scattered(px, light, nullptr, t);
+    }
+  };
+
   // Surfaces, per pixel: what each ray ends on, lit and attenuated. With the
   // peak blur, what arrives unscattered (e^{-c D}) stays sharp and what
   // scattered in the peak (e^{-K' D} - e^{-c D}) is blurred below.
   const PeakBlur* blur = options.peak_blur;
-  std::vector<float> length(pixels);
   // Written whole below, so not zeroed first.
   const std::unique_ptr<float[]> peak(blur ? new float[pixels * st] : nullptr);
   // With a surface step > 1: first the geometry of every pixel and the
   // lighting of the lattice pixels, then every other pixel interpolates
-  // between its lattice neighbours when they agree.
+  // between its lattice neighbours when they agree. Without the peak blur,
+  // what a lattice pixel receives in all (its surface attenuated, plus the
+  // in-scattered light) is interpolated whole, and a pixel that agrees with
+  // its neighbours costs one interpolation.
   // Neighbours whose rays differ in length by more than this see seabed
   // points too far apart for their lighting to be interpolated (grazing views).
   constexpr float kSurfaceAgree = 0.02f;
   const int ss = std::max(1, options.surface_step);
+  const bool whole = ss > 1 && !blur;
   const LatticeAxis sx(w, ss), sy(h, ss);
-  // Each pixel's stop from the first pass, reused by the lattice and by
-  // pixels that light themselves (no ray is traced twice).
-  std::vector<solver::RayStop> stops(ss > 1 ? pixels : 0);
+  // The first pass keeps every pixel's surface (as an id: the end, or the
+  // object) and the lattice pixels' whole stops; a pixel that then lights
+  // itself traces its ray again (few do: a stop per pixel is more memory
+  // traffic than that costs).
+  auto surface_id = [](const solver::RayStop& stop) {
+    return stop.end == solver::RayEnd::object ? stop.object : -1 - static_cast<int>(stop.end);
+  };
+  std::vector<int> surface(ss > 1 ? pixels : 0);
+  std::vector<solver::RayStop> node_stop(ss > 1 ? std::size_t(sx.n) * sy.n : 0);
   std::vector<float> node_end(ss > 1 ? std::size_t(sx.n) * sy.n * st : 0);
+  std::vector<float> node_total(whole ? std::size_t(sx.n) * sy.n * nb : 0);
+  // Per cell of that lattice (indexed by its lower corner): whether its
+  // pixels may take their corners' lighting, as far as that depends on the
+  // cell alone: every pixel ends on the same surface (a silhouette in the cell
+  // can cast a contact shadow into it), and the corners' lighting is within
+  // 25 % (a shadow or cone edge crosses the cell otherwise).
+  std::vector<std::uint8_t> cell_smooth(ss > 1 ? std::size_t(sx.n) * sy.n : 0);
+  std::vector<int> surface_i(ss > 1 ? std::size_t(w) : 0);
+  std::vector<float> surface_fx(surface_i.size());
+  for (std::size_t x = 0; x < surface_i.size(); ++x) sx.cell(int(x), surface_i[x], surface_fx[x]);
   if (ss > 1) {
     parallel_rows(h, workers, [&](int y, int worker) {
       const auto t0 = Clock::now();
+      // The lattice row this pixel row is on, if any (rows 0, ss, 2 ss, ... and the last).
+      const int j = y % ss == 0 ? y / ss : y == h - 1 ? sy.n - 1 : -1;
       for (int x = 0; x < w; ++x) {
         const std::size_t px = std::size_t(y) * w + x;
-        stops[px] = field.trace(origin, ray(px));
-        length[px] = static_cast<float>(stops[px].t);
+        const solver::RayStop stop = field.trace(origin, ray(px));
+        length[px] = static_cast<float>(stop.t);
+        surface[px] = surface_id(stop);
+        if (stop.surface()) {
+          f.depth[px] = static_cast<float>(stop.t);
+          f.object[px] = stop.object;
+        }
+        if (j >= 0 && (x % ss == 0 || x == w - 1))
+          node_stop[std::size_t(j) * sx.n + (x % ss == 0 ? x / ss : sx.n - 1)] = stop;
       }
       spent[std::size_t(worker)].surfaces += since(t0);
     });
+    if (whole) light_lattice();
+    parallel_rows(sy.n, workers, [&](int j, int worker) {
+      RenderTimes& t = spent[std::size_t(worker)];
+      const auto t0 = Clock::now();
+      std::vector<float> trans(static_cast<std::size_t>(st)), light(trans);
+      const int y = sy.pixel(j);
+      for (int i = 0; i < sx.n; ++i) {
+        const std::size_t node = std::size_t(j) * sx.n + i, px = std::size_t(y) * w + sx.pixel(i);
+        const Eigen::Vector3d d = ray(px);
+        float* end = node_end.data() + node * st;
+        field.end_radiance(node_stop[node], d, std::span<float>(end, std::size_t(st)));
+        if (!whole) continue;
+        field.transmittance(origin, d, node_stop[node].t, trans);
+        float* out = node_total.data() + node * nb;
+        for (int k = 0; k < nb; ++k) out[k] = trans[k] * end[k];
+      }
+      const auto t1 = Clock::now();
+      t.surfaces += std::chrono::duration<double>(t1 - t0).count();
+      if (!whole) return;
+      const double own_before = t.march + t.veil;
+      for (int i = 0; i < sx.n; ++i) {
+        light_at(sx.pixel(i), y, light.data(), t);
+        float* out = node_total.data() + (std::size_t(j) * sx.n + i) * nb;
+        for (int k = 0; k < nb; ++k) out[k] += light[k];
+      }
+      t.interpolation += since(t1) - (t.march + t.veil - own_before);
+    });
     parallel_rows(sy.n, workers, [&](int j, int worker) {
       const auto t0 = Clock::now();
+      const int j1 = std::min(j + 1, sy.n - 1);
       for (int i = 0; i < sx.n; ++i) {
-        const std::size_t px = std::size_t(sy.pixel(j)) * w + sx.pixel(i);
-        const Eigen::Vector3d d = ray(px);
-        field.end_radiance(stops[px], d,
-                           std::span<float>(node_end.data() + (std::size_t(j) * sx.n + i) * st, std::size_t(st)));
+        const int i1 = std::min(i + 1, sx.n - 1);
+        const std::size_t first = std::size_t(sy.pixel(j)) * w + sx.pixel(i);
+        bool same = true;
+        for (int yy = sy.pixel(j); same && yy <= sy.pixel(j1); ++yy)
+          for (int xx = sx.pixel(i); same && xx <= sx.pixel(i1); ++xx) {
+            const std::size_t c = std::size_t(yy) * w + xx;
+            same = surface[c] == surface[first];
+          }
+        float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
+        for (const std::size_t node : {std::size_t(j) * sx.n + i, std::size_t(j) * sx.n + i1,
+                                       std::size_t(j1) * sx.n + i, std::size_t(j1) * sx.n + i1}) {
+          float sum = 0.0f;
+          for (int k = 0; k < nb; ++k) sum += node_end[node * st + k];
+          lo = std::min(lo, sum);
+          hi = std::max(hi, sum);
+        }
+        cell_smooth[std::size_t(j) * sx.n + i] = same && hi <= 1.25f * lo;
       }
       spent[std::size_t(worker)].surfaces += since(t0);
     });
   }
   parallel_rows(h, workers, [&](int y, int worker) {
     const auto t0 = Clock::now();
-    std::vector<float> trans(static_cast<std::size_t>(st)), sharp(trans), end(trans);
+    std::vector<float> trans(static_cast<std::size_t>(st)), sharp(trans), end(trans), light(trans);
     int j = 0;
     float fy = 0.0f;
     if (ss > 1) sy.cell(y, j, fy);
     for (int x = 0; x < w; ++x) {
       const std::size_t px = std::size_t(y) * w + x;
-      const Eigen::Vector3d d = ray(px);
+      float* out = f.radiance.data() + px * nb;
       solver::RayStop stop;
       bool lit = false;
       if (ss > 1) {
-        int i;
-        float fx;
-        sx.cell(x, i, fx);
+        const int i = surface_i[std::size_t(x)];
+        const float fx = surface_fx[std::size_t(x)];
         const int i1 = std::min(i + 1, sx.n - 1), j1 = std::min(j + 1, sy.n - 1);
-        const std::size_t nodes[4] = {std::size_t(j) * sx.n + i, std::size_t(j) * sx.n + i1,
-                                      std::size_t(j1) * sx.n + i, std::size_t(j1) * sx.n + i1};
+        const std::size_t nodes4[4] = {std::size_t(j) * sx.n + i, std::size_t(j) * sx.n + i1,
+                                       std::size_t(j1) * sx.n + i, std::size_t(j1) * sx.n + i1};
         const std::size_t at[4] = {std::size_t(sy.pixel(j)) * w + sx.pixel(i), std::size_t(sy.pixel(j)) * w + sx.pixel(i1),
                                    std::size_t(sy.pixel(j1)) * w + sx.pixel(i), std::size_t(sy.pixel(j1)) * w + sx.pixel(i1)};
-        // Every pixel of the cell ends on the same surface as this one (a
-        // silhouette in the cell can cast a contact shadow into it), the
-        // corners at similar distances, and the corners' lighting within 25 %
-        // of each other (a shadow or cone edge crosses the cell otherwise).
-        bool agree = true;
-        for (int yy = sy.pixel(j); agree && yy <= sy.pixel(j1); ++yy)
-          for (int xx = sx.pixel(i); agree && xx <= sx.pixel(i1); ++xx) {
-            const std::size_t c = std::size_t(yy) * w + xx;
-            agree = stops[c].end == stops[px].end && stops[c].object == stops[px].object;
-          }
-        float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
-        for (int c = 0; agree && c < 4; ++c) {
+        // The cell allows it, and the corners' rays have lengths like this one's.
+        bool agree = cell_smooth[std::size_t(j) * sx.n + i] != 0;
+        for (int c = 0; agree && c < 4; ++c)
           agree = std::abs(length[at[c]] - length[px]) <= kSurfaceAgree * length[px];
-          float sum = 0.0f;
-          for (int k = 0; k < nb; ++k) sum += node_end[nodes[c] * st + k];
-          lo = std::min(lo, sum);
-          hi = std::max(hi, sum);
-        }
-        agree = agree && hi <= 1.25f * lo;
-        stop = stops[px];
         if (agree) {
           const float wq[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
-          for (int k = 0; k < st; ++k) {
+          const std::vector<float>& from = whole ? node_total : node_end;
+          const int n = whole ? nb : st;
+          float* to = whole ? out : end.data();
+          for (int k = 0; k < n; ++k) {
             float v = 0.0f;
-            for (int c = 0; c < 4; ++c) v += wq[c] * node_end[nodes[c] * st + k];
-            end[k] = v;
+            for (int c = 0; c < 4; ++c) v += wq[c] * from[nodes4[c] * std::size_t(n) + k];
+            to[k] = v;
           }
+          if (whole) continue;
           lit = true;
         }
+        const bool node_pixel = (y % ss == 0 || y == h - 1) && (x % ss == 0 || x == w - 1);
+        stop = node_pixel ? node_stop[std::size_t(y % ss == 0 ? y / ss : sy.n - 1) * sx.n +
+                                      std::size_t(x % ss == 0 ? x / ss : sx.n - 1)]
+                          : field.trace(origin, ray(px));
       } else {
-        stop = field.trace(origin, d);
+        stop = field.trace(origin, ray(px));
         length[px] = static_cast<float>(stop.t);
+        if (stop.surface()) {
+          f.depth[px] = static_cast<float>(stop.t);
+          f.object[px] = stop.object;
+        }
       }
-      if (stop.surface()) {
-        f.depth[px] = static_cast<float>(stop.t);
-        f.object[px] = stop.object;
-      }
+      const Eigen::Vector3d d = ray(px);
       field.transmittance(origin, d, stop.t, trans, blur ? std::span<float>(sharp) : std::span<float>());
       if (!lit) field.end_radiance(stop, d, end);
-      float* out = f.radiance.data() + px * nb;
       if (blur) {
         float* pk = peak.get() + px * st;
         for (int k = 0; k < st; ++k) pk[k] = (trans[k] - sharp[k]) * end[k];
         for (int k = 0; k < nb; ++k) out[k] = sharp[k] * end[k];
       } else {
         for (int k = 0; k < nb; ++k) out[k] = trans[k] * end[k];
+      }
+      if (whole) {
+        light_at(x, y, light.data(), spent[std::size_t(worker)]);
+        for (int k = 0; k < nb; ++k) out[k] += light[k];
       }
     }
     spent[std::size_t(worker)].surfaces += since(t0);
@@ -235,74 +369,22 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
     spent[0].blur += since(t0) * workers;  // wall time on every worker
   }
 
-  // In-scattered light on the lattice, with its rate of change along the ray.
-  const int step = lattice_step(options, w);
-  const LatticeAxis ax(w, step), ay(h, step);
-  const std::size_t nodes = std::size_t(ax.n) * ay.n;
-  std::vector<float> node_light(nodes * st), node_rate(nodes * st), node_length(nodes);
-  auto in_scattered = [&](std::size_t px, float* out, float* rate, RenderTimes& t) {
-    const Eigen::Vector3d d = ray(px);
-    const std::span<float> o(out, std::size_t(st)), r = rate ? std::span<float>(rate, std::size_t(st)) : std::span<float>();
-    std::fill(o.begin(), o.end(), 0.0f);
-    std::fill(r.begin(), r.end(), 0.0f);
-    const auto t0 = Clock::now();
-    field.add_stored_light(origin, d, length[px], o, r);
-    const auto t1 = Clock::now();
-    field.add_vehicle_veil(origin, d, length[px], o, r);
-    t.march += std::chrono::duration<double>(t1 - t0).count();
-    t.veil += since(t1);
-  };
-  parallel_rows(ay.n, workers, [&](int j, int worker) {
-    for (int i = 0; i < ax.n; ++i) {
-      const std::size_t node = std::size_t(j) * ax.n + i;
-      const std::size_t px = std::size_t(ay.pixel(j)) * w + ax.pixel(i);
-      node_length[node] = length[px];
-      in_scattered(px, node_light.data() + node * st, node_rate.data() + node * st, spent[std::size_t(worker)]);
-    }
-  });
-
-  // Every pixel: the lattice's light, moved to the pixel's ray length, or its own.
-  parallel_rows(h, workers, [&](int y, int worker) {
-    RenderTimes& t = spent[std::size_t(worker)];
-    std::vector<float> light(static_cast<std::size_t>(st));
-    int j;
-    float fy;
-    ay.cell(y, j, fy);
-    const auto t_row = Clock::now();
-    const double own_before = t.march + t.veil;
-    for (int x = 0; x < w; ++x) {
-      const std::size_t px = std::size_t(y) * w + x;
-      int i;
-      float fx;
-      ax.cell(x, i, fx);
-      const std::size_t corner[4] = {std::size_t(j) * ax.n + i, std::size_t(j) * ax.n + std::min(i + 1, ax.n - 1),
-                                     std::size_t(std::min(j + 1, ay.n - 1)) * ax.n + i,
-                                     std::size_t(std::min(j + 1, ay.n - 1)) * ax.n + std::min(i + 1, ax.n - 1)};
-      const float weight[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
-      const float len = length[px];
-      float total = 0.0f, usable = 0.0f;
-      for (int k = 0; k < st; ++k) light[k] = 0.0f;
-      for (int c = 0; c < 4; ++c) {
-        if (weight[c] <= 0.0f) continue;
-        total += weight[c];
-        const float dl = len - node_length[corner[c]];
-        if (std::abs(dl) > static_cast<float>(kDepthTolerance) * std::max(len, node_length[corner[c]])) continue;
-        usable += weight[c];
-        const float* a = node_light.data() + corner[c] * st;
-        const float* r = node_rate.data() + corner[c] * st;
-        for (int k = 0; k < st; ++k) light[k] += weight[c] * (a[k] + dl * r[k]);
+  // Every pixel's in-scattered light (already added where surfaces were interpolated whole).
+  if (!whole) {
+    light_lattice();
+    parallel_rows(h, workers, [&](int y, int worker) {
+      RenderTimes& t = spent[std::size_t(worker)];
+      std::vector<float> light(static_cast<std::size_t>(st));
+      const auto t_row = Clock::now();
+      const double own_before = t.march + t.veil;
+      for (int x = 0; x < w; ++x) {
+        light_at(x, y, light.data(), t);
+        float* out = f.radiance.data() + (std::size_t(y) * w + x) * nb;
+        for (int k = 0; k < nb; ++k) out[k] += light[k];
       }
-      if (usable >= 0.25f * total) {
-        const float norm = 1.0f / usable;
-        for (int k = 0; k < st; ++k) light[k] *= norm;
-      } else {
-        in_scattered(px, light.data(), nullptr, t);
-      }
-      float* out = f.radiance.data() + px * nb;
-      for (int k = 0; k < nb; ++k) out[k] += light[k];
-    }
-    t.interpolation += since(t_row) - (t.march + t.veil - own_before);
-  });
+      t.interpolation += since(t_row) - (t.march + t.veil - own_before);
+    });
+  }
   if (times)
     for (const auto& t : spent) *times += t;
   return f;

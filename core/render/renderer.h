@@ -52,9 +52,11 @@ struct RenderOptions {
   int lattice_across = 80;
   // Surface lighting (direct beams, shadows, diffuse irradiance) computed
   // every `surface_step` pixels both ways and interpolated between them where
-  // the four neighbours end on the same surface at similar distances (cable
-  // edges and shadowed objects get their own); 1: every pixel. Geometry and
-  // attenuation stay per pixel.
+  // the cell ends on one surface, the four corners at similar distances and
+  // with similar lighting (cable edges, shadows and cone edges get their
+  // own); 1: every pixel. Geometry stays per pixel. With the peak blur the
+  // attenuation and in-scattered light stay per pixel too; without it, what
+  // the corners receive in all is interpolated (docs/renderer.md).
   int surface_step = 1;
   int threads = 0;  // 0: all cores
   // The delta-M peak's distance blur (peak_blur.h); null: surfaces arrive

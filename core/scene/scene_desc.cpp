@@ -29,6 +29,12 @@ double PlumeDesc::concentration_at(const Vec3& p) const {
 }
 
 double HeightfieldDesc::height_at(double x, double y) const {
+  double dhdx, dhdy;
+  return height_and_slope(x, y, dhdx, dhdy);
+}
+
+double HeightfieldDesc::height_and_slope(double x, double y, double& dhdx, double& dhdy) const {
+  dhdx = dhdy = 0.0;
   if (amplitude_m <= 0.0) return 0.0;
   // Heights never depend on the standard library's distributions.
   SplitMix64 rng(seed);
@@ -40,12 +46,19 @@ double HeightfieldDesc::height_at(double x, double y) const {
     const double phase = next_unit() * 2.0 * kPi;
     const double dir = radians(direction_deg) + turn;
     const double kx = std::cos(dir), ky = std::sin(dir);
-    const double lambda = wavelength_m / std::ldexp(1.0, k);
-    h += a * std::sin(2.0 * kPi * (kx * x + ky * y) / lambda + phase);
+    const double wavenumber = 2.0 * kPi * std::ldexp(1.0, k) / wavelength_m;
+    const double arg = wavenumber * (kx * x + ky * y) + phase;
+    h += a * std::sin(arg);
+    const double slope = a * wavenumber * std::cos(arg);
+    dhdx += slope * kx;
+    dhdy += slope * ky;
     norm += a;
     a *= 0.5;
   }
-  return amplitude_m * h / norm;
+  const double scale = amplitude_m / norm;
+  dhdx *= scale;
+  dhdy *= scale;
+  return scale * h;
 }
 
 double LampDesc::falloff(double cos_theta) const {

@@ -70,6 +70,8 @@ struct HeightfieldDesc {
   // Octave k has wavelength wavelength_m / 2^k, amplitude halving, and a
   // direction and phase drawn from the seed.
   double height_at(double x, double y) const;
+  // The height there and its slope (dh/dx, dh/dy), exact: for shading normals.
+  double height_and_slope(double x, double y, double& dhdx, double& dhdy) const;
 };
 
 struct SeabedDesc {

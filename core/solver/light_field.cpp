@@ -1074,12 +1074,10 @@ void LightField::end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, 
       if (sc.seabed->heightfield) {
         // Ripples shade the seabed (their normal, and their height for shadows);
         // the ray still stops at the mean seabed, since they are centimetres high.
-        const auto& hf = *sc.seabed->heightfield;
-        const double e = 1e-3 * hf.wavelength_m;
-        const double hx = (hf.height_at(q.x() + e, q.y()) - hf.height_at(q.x() - e, q.y())) / (2 * e);
-        const double hy = (hf.height_at(q.x(), q.y() + e) - hf.height_at(q.x(), q.y() - e)) / (2 * e);
+        double hx, hy;
+        const double height = sc.seabed->heightfield->height_and_slope(q.x(), q.y(), hx, hy);
         normal = Vec3(-hx, -hy, 1.0).normalized();
-        q.z() += std::max(0.0, hf.height_at(q.x(), q.y()));
+        q.z() += std::max(0.0, height);
       }
       lambertian(s, *pose_, q, normal, s.seabed_albedo.data(), out.data());
       return;

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
+#include "murk/core/render/frame_maker.h"
 #include "murk/core/scene/scene_loader.h"
 #include "murk/core/solver/solver.h"
 
@@ -181,29 +183,38 @@ TEST(Renderer, LatticeInScatteringMatchesEveryPixel) {
 }
 
 TEST(Renderer, SurfaceLightingLatticeMatchesEveryPixel) {
-  // The `fast` quality lights the surfaces every 2nd pixel both ways and
+  // The `fast` quality lights the surfaces every 4th pixel both ways and
   // interpolates where the four neighbours end on the same surface at
-  // similar distances. Against lighting every pixel: the same objects and
-  // depths, and radiance off by little, also along the cable, the rock and
-  // the shadows the two spots cast.
+  // similar distances: without the peak blur, what those pixels receive in
+  // all (lit surface, transmittance, in-scattered light); with it, their
+  // lighting. Against lighting every pixel: the same objects and depths, and
+  // radiance off by little, also along the cable, the rock and the shadows
+  // the two spots cast.
   const auto vol = solve_text(cable_and_rock("  - {type: point, position: [-1, 1, 3], power_w: 50, spectrum: incandescent}\n"));
   const solver::LightField field(vol);
   const LatticeView v;
   const auto& [camera, rays, pose, mount] = v;
-  const auto exact = render::render_bands(field, pose, rays, mount, render::RenderOptions{});
-  for (int step : {2, 3}) {
-    render::RenderOptions o;
-    o.surface_step = step;
-    const auto f = render::render_bands(field, pose, rays, mount, o);
-    EXPECT_EQ(f.object, exact.object) << "step " << step;
-    EXPECT_EQ(f.depth, exact.depth) << "step " << step;
-    double d = 0.0, n = 0.0;
-    for (std::size_t i = 0; i < f.radiance.size(); ++i) {
-      const double a = f.radiance[i], b = exact.radiance[i];
-      d += (a - b) * (a - b);
-      n += b * b;
+  const render::PeakBlur peak(vol, render::pixels_per_radian(rays));
+  for (const render::PeakBlur* blur : {static_cast<const render::PeakBlur*>(nullptr), &peak}) {
+    render::RenderOptions every;
+    every.peak_blur = blur;
+    const auto exact = render::render_bands(field, pose, rays, mount, every);
+    for (int step : {2, 3, 4}) {
+      render::RenderOptions o = every;
+      o.surface_step = step;
+      const auto f = render::render_bands(field, pose, rays, mount, o);
+      const std::string what = std::string(blur ? "blurred" : "sharp") + ", step " + std::to_string(step);
+      EXPECT_EQ(f.object, exact.object) << what;
+      EXPECT_EQ(f.depth, exact.depth) << what;
+      double d = 0.0, n = 0.0;
+      for (std::size_t i = 0; i < f.radiance.size(); ++i) {
+        const double a = f.radiance[i], b = exact.radiance[i];
+        d += (a - b) * (a - b);
+        n += b * b;
+      }
+      EXPECT_LT(std::sqrt(d / n), 0.01) << what;
+      EXPECT_GT(std::sqrt(d / n), 0.0) << what << ": the lattice was not used";
+      std::printf("  %s: relative RMS %.2e\n", what.c_str(), std::sqrt(d / n));
     }
-    EXPECT_LT(std::sqrt(d / n), 0.01) << "step " << step;
-    EXPECT_GT(std::sqrt(d / n), 0.0) << "step " << step << ": the lattice was not used";
   }
 }

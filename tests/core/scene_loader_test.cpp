@@ -228,6 +228,23 @@ TEST(SceneGeometry, RipplesAreSeededAndBounded) {
   EXPECT_GT(diff, 0.0);                    // and the seed changes them
 }
 
+TEST(SceneGeometry, RipplesSlopeIsTheHeightsDerivative) {
+  HeightfieldDesc hf;
+  hf.amplitude_m = 0.05;
+  hf.wavelength_m = 0.5;
+  hf.direction_deg = 30.0;
+  hf.seed = 7;
+  const double e = 1e-6;
+  for (int i = 0; i < 200; ++i) {
+    const double x = 0.031 * i, y = -0.017 * i;
+    double hx, hy;
+    EXPECT_EQ(hf.height_and_slope(x, y, hx, hy), hf.height_at(x, y));
+    // Central differences, good to ~1e-9 here; the slopes are of order 0.6.
+    EXPECT_NEAR(hx, (hf.height_at(x + e, y) - hf.height_at(x - e, y)) / (2 * e), 1e-6) << "x=" << x;
+    EXPECT_NEAR(hy, (hf.height_at(x, y + e) - hf.height_at(x, y - e)) / (2 * e), 1e-6) << "y=" << y;
+  }
+}
+
 TEST(SceneGeometry, PlumeProfiles) {
   PlumeDesc p;
   p.center = Vec3(1, 2, 0.5);
