@@ -464,12 +464,12 @@ int main(int argc, char** argv) {
       options.lattice_across = q.lattice_across;
       options.surface_step = q.surface_step;
       options.peak_blur = q.peak_blur ? &blur : nullptr;
-      // Timed five times, the fastest kept: the first also pays for first
+      // Timed 15 times, the fastest kept: the first also pays for first
       // touches, and this machine is shared (docs/tradeoff.md).
       render::BandFrame frame;
       r.render_s = 1e30;
       render::RenderTimes split;
-      for (int rep = 0; rep < 5; ++rep) {
+      for (int rep = 0; rep < 15; ++rep) {
         render::RenderTimes t;
         const auto t1 = Clock::now();
         frame = render::render_bands(field, pose, rays, mount, options, &t);

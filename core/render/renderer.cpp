@@ -288,7 +288,6 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
     for (int x = 0; x < w; ++x) {
       const std::size_t px = std::size_t(y) * w + x;
       float* out = f.radiance.data() + px * nb;
-      solver::RayStop stop;
       bool lit = false;
       if (ss > 1) {
         const int i = surface_i[std::size_t(x)];
@@ -315,6 +314,9 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
           if (whole) continue;
           lit = true;
         }
+      }
+      solver::RayStop stop;
+      if (ss > 1) {
         const bool node_pixel = (y % ss == 0 || y == h - 1) && (x % ss == 0 || x == w - 1);
         stop = node_pixel ? node_stop[std::size_t(y % ss == 0 ? y / ss : sy.n - 1) * sx.n +
                                       std::size_t(x % ss == 0 ? x / ss : sx.n - 1)]

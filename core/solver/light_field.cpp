@@ -194,7 +194,7 @@ void roots_in(double a, double b, double c, double t_max, std::vector<double>& o
 // no intersection test.
 struct Clearance {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
-  double cell = 1.0;
+  double cell = 1.0, per_cell = 1.0;  // and its inverse (clear() runs per pixel)
   int nx = 0, ny = 0;
   double top = -std::numeric_limits<double>::infinity();  // the highest point of any object
   std::vector<float> distance;  // per cell: a lower bound of the horizontal distance to every object
@@ -224,6 +224,7 @@ struct Clearance {
     const Eigen::Vector2d lo = sc.domain.min.head<2>(), size = sc.domain.size().head<2>();
     origin = lo;
     cell = std::max({0.05, size.x() / 1024.0, size.y() / 1024.0});
+    per_cell = 1.0 / cell;
     nx = static_cast<int>(std::ceil(size.x() / cell));
     ny = static_cast<int>(std::ceil(size.y() / cell));
     distance.assign(std::size_t(nx) * ny, 0.0f);
@@ -249,10 +250,12 @@ struct Clearance {
     if (distance.empty()) return true;
     if (q.z() > top) return u.z() >= 0.0;
     if (u.z() <= 1e-9) return false;
-    const double reach = (top - q.z()) / u.z() * std::sqrt(u.x() * u.x() + u.y() * u.y());
-    const double fx = (q.x() - origin.x()) / cell, fy = (q.y() - origin.y()) / cell;
+    const double fx = (q.x() - origin.x()) * per_cell, fy = (q.y() - origin.y()) * per_cell;
     if (!(fx >= 0.0 && fy >= 0.0 && fx < nx && fy < ny)) return false;
-    return double(distance[std::size_t(fy) * nx + std::size_t(fx)]) > reach;
+    // The horizontal reach before it rises above the objects, (top - z) |u_xy| / u_z,
+    // compared without dividing.
+    return double(distance[std::size_t(fy) * nx + std::size_t(fx)]) * u.z() >
+           (top - q.z()) * std::sqrt(u.x() * u.x() + u.y() * u.y());
   }
 };
 
