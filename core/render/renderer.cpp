@@ -31,6 +31,8 @@ struct LatticeAxis {
   int step = 1, n = 1, pixels = 1;
   LatticeAxis(int pixel_count, int s) : step(s), pixels(pixel_count) { n = (pixel_count - 1 + s - 1) / s + 1; }
   int pixel(int i) const { return std::min(i * step, pixels - 1); }
+  // The lattice point at pixel p, or -1 where there is none.
+  int point_at(int p) const { return p % step == 0 ? p / step : p == pixels - 1 ? n - 1 : -1; }
   // The cell holding pixel p and the weight of its upper end.
   void cell(int p, int& i, float& f) const {
     if (n < 2) {
@@ -211,8 +213,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
   if (ss > 1) {
     parallel_rows(h, workers, [&](int y, int worker) {
       const auto t0 = Clock::now();
-      // The lattice row this pixel row is on, if any (rows 0, ss, 2 ss, ... and the last).
-      const int j = y % ss == 0 ? y / ss : y == h - 1 ? sy.n - 1 : -1;
+      const int j = sy.point_at(y);
       for (int x = 0; x < w; ++x) {
         const std::size_t px = std::size_t(y) * w + x;
         const solver::RayStop stop = field.trace(origin, ray(px));
@@ -222,8 +223,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
           f.depth[px] = static_cast<float>(stop.t);
           f.object[px] = stop.object;
         }
-        if (j >= 0 && (x % ss == 0 || x == w - 1))
-          node_stop[std::size_t(j) * sx.n + (x % ss == 0 ? x / ss : sx.n - 1)] = stop;
+        if (const int i = sx.point_at(x); j >= 0 && i >= 0) node_stop[std::size_t(j) * sx.n + i] = stop;
       }
       spent[std::size_t(worker)].surfaces += since(t0);
     });
@@ -317,10 +317,8 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
       }
       solver::RayStop stop;
       if (ss > 1) {
-        const bool node_pixel = (y % ss == 0 || y == h - 1) && (x % ss == 0 || x == w - 1);
-        stop = node_pixel ? node_stop[std::size_t(y % ss == 0 ? y / ss : sy.n - 1) * sx.n +
-                                      std::size_t(x % ss == 0 ? x / ss : sx.n - 1)]
-                          : field.trace(origin, ray(px));
+        const int nj = sy.point_at(y), ni = sx.point_at(x);
+        stop = nj >= 0 && ni >= 0 ? node_stop[std::size_t(nj) * sx.n + ni] : field.trace(origin, ray(px));
       } else {
         stop = field.trace(origin, ray(px));
         length[px] = static_cast<float>(stop.t);
