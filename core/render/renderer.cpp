@@ -45,6 +45,15 @@ struct LatticeAxis {
     f = p1 > p0 ? float(p - p0) / float(p1 - p0) : 0.0f;
   }
 };
+
+// The lattice cell of every column (and its upper end's weight), once per frame.
+struct ColumnCells {
+  std::vector<int> i;
+  std::vector<float> f;
+  ColumnCells(const LatticeAxis& axis, int width) : i(std::size_t(width)), f(std::size_t(width)) {
+    for (int x = 0; x < width; ++x) axis.cell(x, i[std::size_t(x)], f[std::size_t(x)]);
+  }
+};
 }  // namespace
 
 Eigen::Matrix3d vehicle_from_camera(const CameraMount& mount) {
@@ -131,10 +140,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
       }
     });
   };
-  // The lattice cell of each column (and its upper end's weight), once per frame.
-  std::vector<int> light_i(static_cast<std::size_t>(w));
-  std::vector<float> light_fx(static_cast<std::size_t>(w));
-  for (int x = 0; x < w; ++x) ax.cell(x, light_i[std::size_t(x)], light_fx[std::size_t(x)]);
+  const ColumnCells light_columns(ax, w);
   // A pixel's in-scattered light (st floats): the lattice's, moved to the
   // pixel's ray length, or its own when too few corners have similar lengths.
   auto light_at = [&](int x, int y, float* light, RenderTimes& t) {
@@ -142,8 +148,8 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
     int j;
     float fy;
     ay.cell(y, j, fy);
-    const int i = light_i[std::size_t(x)];
-    const float fx = light_fx[std::size_t(x)];
+    const int i = light_columns.i[std::size_t(x)];
+    const float fx = light_columns.f[std::size_t(x)];
     const int i1 = std::min(i + 1, ax.n - 1), j1 = std::min(j + 1, ay.n - 1);
     const std::size_t corner[4] = {std::size_t(j) * ax.n + i, std::size_t(j) * ax.n + i1, std::size_t(j1) * ax.n + i,
                                    std::size_t(j1) * ax.n + i1};
@@ -207,9 +213,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
   // can cast a contact shadow into it), and the corners' lighting is within
   // 25 % (a shadow or cone edge crosses the cell otherwise).
   std::vector<std::uint8_t> cell_smooth(ss > 1 ? std::size_t(sx.n) * sy.n : 0);
-  std::vector<int> surface_i(ss > 1 ? std::size_t(w) : 0);
-  std::vector<float> surface_fx(surface_i.size());
-  for (std::size_t x = 0; x < surface_i.size(); ++x) sx.cell(int(x), surface_i[x], surface_fx[x]);
+  const ColumnCells surface_columns(sx, ss > 1 ? w : 0);
   if (ss > 1) {
     parallel_rows(h, workers, [&](int y, int worker) {
       const auto t0 = Clock::now();
@@ -290,8 +294,8 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
       float* out = f.radiance.data() + px * nb;
       bool lit = false;
       if (ss > 1) {
-        const int i = surface_i[std::size_t(x)];
-        const float fx = surface_fx[std::size_t(x)];
+        const int i = surface_columns.i[std::size_t(x)];
+        const float fx = surface_columns.f[std::size_t(x)];
         const int i1 = std::min(i + 1, sx.n - 1), j1 = std::min(j + 1, sy.n - 1);
         const std::size_t nodes4[4] = {std::size_t(j) * sx.n + i, std::size_t(j) * sx.n + i1,
                                        std::size_t(j1) * sx.n + i, std::size_t(j1) * sx.n + i1};
