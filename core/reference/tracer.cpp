@@ -197,25 +197,28 @@ Vec3 Tracer::seabed_normal(const Vec3& q) const {
   return Vec3(-hx, -hy, 1.0).normalized();
 }
 
+double BandWater::layered_optical_depth(const Vec3& from, const Vec3& to) const {
+  // Layers replace the base water over their z range: the base optical
+  // depth, corrected by each layer's share of the segment.
+  const double len = (to - from).norm();
+  double tau = (base.a + base.b) * len;
+  const double z0 = std::min(from.z(), to.z()), z1 = std::max(from.z(), to.z());
+  for (const auto& l : layers) {
+    double share;
+    if (z1 - z0 > 1e-12 * len)
+      share = std::max(0.0, std::min(z1, l.z_max) - std::max(z0, l.z_min)) / (z1 - z0);
+    else
+      share = (z0 >= l.z_min && z0 < l.z_max) ? 1.0 : 0.0;
+    tau += (l.part.a + l.part.b - base.a - base.b) * share * len;
+  }
+  return tau;
+}
+
 double Tracer::transmittance(const BandWater& w, const Vec3& from, const Vec3& to, Rng& rng) const {
   const Vec3 d = to - from;
   const double len = d.norm();
   if (len <= 0.0) return 1.0;
-  if (!w.plume) {
-    // Layers replace the base water over their z range: the base optical
-    // depth, corrected by each layer's share of the segment.
-    double tau = (w.base.a + w.base.b) * len;
-    const double z0 = std::min(from.z(), to.z()), z1 = std::max(from.z(), to.z());
-    for (const auto& l : w.layers) {
-      double share;
-      if (z1 - z0 > 1e-12 * len)
-        share = std::max(0.0, std::min(z1, l.z_max) - std::max(z0, l.z_min)) / (z1 - z0);
-      else
-        share = (z0 >= l.z_min && z0 < l.z_max) ? 1.0 : 0.0;
-      tau += (l.part.a + l.part.b - w.base.a - w.base.b) * share * len;
-    }
-    return std::exp(-tau);
-  }
+  if (const auto tau = w.optical_depth(from, to)) return std::exp(-*tau);
   // Ratio tracking (Novak et al. 2014): unbiased with the majorant.
   double tr = 1.0, t = 0.0;
   const Vec3 u = d / len;
@@ -474,7 +477,7 @@ void Tracer::trace_photon(int band, Rng& rng, int max_depth, const Flight& fligh
 
 double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const {
   const BandWater& w = water_[static_cast<std::size_t>(band)];
-  double beta = 1.0, total = 0.0;
+  double beta = 1.0, total = 0.0, albedos = 1.0;
   for (int depth = 0; depth < max_depth; ++depth) {
     int exit_axis = -1;
     std::optional<scene::Hit> hit;
@@ -495,22 +498,27 @@ double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const 
     }
     if (shown > 0.0 && std::isfinite(t_surface))
       total += beta * shown * transmittance(w, p, p + t_surface * dir, rng);
-    // Russian roulette once the path is long: after this segment's next
-    // events, not before them. A bounce guided toward a lamp carries a small
-    // weight exactly when its segment passes close to the lamp, where the
-    // lamp's in-scattering along it grows as 1 / distance; rouletting first
-    // raised that weight to 0.3 in the rare survivor and made fireflies
-    // (turbid_plume's frame: relative standard error 98 %, docs/tradeoff.md).
+    // Russian roulette once the path is long, after this segment's next
+    // events, and never on a weight the guiding made small. A bounce guided
+    // toward a lamp carries a small weight exactly when its segment passes
+    // close to the lamp, where the lamp's in-scattering along it grows as
+    // 1 / distance, and in forward-peaked water the segments after it keep
+    // nearly its direction. Rouletting on that weight raised it to 0.3 in the
+    // rare survivor, for those later segments too, and made fireflies
+    // (turbid_plume's frame, docs/tradeoff.md). So the survival probability
+    // follows the albedos met, or the weight where the guiding raised it.
     if (depth > 4) {
-      const double q = std::min(1.0, beta / 0.3);
+      const double q = std::min(1.0, std::max(beta, albedos) / 0.3);
       if (q <= 0.0 || rng.uniform() >= q) return total;
       beta /= q;
+      albedos /= q;
     }
     const Collision c = next_collision(w, p, dir, t_surface, rng);
     const double a = c.a, b = c.b, b_water = c.b_water;
     const Vec3& y = c.y;
     if (c.found) {
       beta *= b / (a + b);
+      albedos *= b / (a + b);
       const bool mineral = rng.uniform() * b >= b_water;
       const optics::PhaseFunction& phase = mineral ? w.mineral : w.part_at(y.z()).phase;
       // The lamps' light scattered here is counted along the segment above.
@@ -539,6 +547,7 @@ double Tracer::trace(int band, Vec3 p, Vec3 dir, Rng& rng, int max_depth) const 
       // A Lambertian surface (its direct light is counted above): a bounce,
       // cosine-weighted or toward the lamps.
       beta *= end.albedo;
+      albedos *= end.albedo;
       const double guide = guide_share(depth);
       dir = sample_guided(band, end.q, around(end.normal, std::sqrt(rng.uniform()), rng.uniform()), guide, rng);
       const double cosine = dir.dot(end.normal);

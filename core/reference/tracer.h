@@ -96,6 +96,16 @@ struct BandWater {
   // The angular densities of the phase functions met here: base, layers, minerals.
   std::vector<AngleSampler> angles;
 
+  // The optical depth from a to b of the water without the plume (exact).
+  double layered_optical_depth(const Vec3& a, const Vec3& b) const;
+  // With the plume, where its column has a closed form (PlumeDesc::column).
+  std::optional<double> optical_depth(const Vec3& a, const Vec3& b) const {
+    const double tau = layered_optical_depth(a, b);
+    if (!plume) return tau;
+    const auto col = plume->column(a, b);
+    if (!col) return std::nullopt;
+    return tau + (a_mineral + b_mineral) * *col;
+  }
   const Part& part_at(double z) const {
     for (const auto& l : layers)
       if (z >= l.z_min && z < l.z_max) return l.part;
@@ -120,8 +130,12 @@ class Tracer {
   explicit Tracer(const scene::SceneDesc& scene);  // the scene's own vehicle pose
 
   int bands() const { return static_cast<int>(water_.size()); }
-  // Transmittance is estimated (ratio tracking through a plume), not exact.
-  bool random_transmittance() const { return !water_.empty() && water_.front().plume != nullptr; }
+  // Transmittance is estimated (ratio tracking through a plume whose column
+  // has no closed form), not exact.
+  bool random_transmittance() const {
+    return !water_.empty() && water_.front().plume != nullptr &&
+           !water_.front().plume->column(lo_, hi_).has_value();
+  }
   bool inside(const Vec3& p) const;
   // One sample of the diffuse radiance arriving at p from direction `from`
   // (unit, pointing away from p); direct beams are deltas and not included.

@@ -28,6 +28,46 @@ double PlumeDesc::concentration_at(const Vec3& p) const {
   return concentration_g_m3 * std::exp(-0.5 * r * r);
 }
 
+std::optional<double> PlumeDesc::column(const Vec3& a, const Vec3& b) const {
+  const double len = (b - a).norm();
+  if (!(len > 0.0) || concentration_g_m3 == 0.0) return 0.0;
+  // In units of the radii: d(t) = d0 + t e, t in [0, len].
+  const Vec3 d0 = (a - center).cwiseQuotient(radii);
+  const Vec3 e = ((b - a) / len).cwiseQuotient(radii);
+  if (shape == PlumeShape::box) {
+    if (profile == PlumeProfile::gaussian) return std::nullopt;
+    double lo = 0.0, hi = len;  // the slabs |d_i| <= 1
+    for (int i = 0; i < 3; ++i) {
+      if (e[i] == 0.0) {
+        if (std::abs(d0[i]) > 1.0) return 0.0;
+        continue;
+      }
+      const double t0 = (-1.0 - d0[i]) / e[i], t1 = (1.0 - d0[i]) / e[i];
+      lo = std::max(lo, std::min(t0, t1));
+      hi = std::min(hi, std::max(t0, t1));
+    }
+    return concentration_g_m3 * std::max(0.0, hi - lo);
+  }
+  // r^2 = alpha t^2 + 2 beta t + gamma = alpha (t + beta / alpha)^2 + r_min^2.
+  const double alpha = e.squaredNorm(), beta = d0.dot(e), gamma = d0.squaredNorm();
+  const double r_min2 = std::max(0.0, gamma - beta * beta / alpha);
+  if (profile == PlumeProfile::uniform) {
+    if (r_min2 >= 1.0) return 0.0;
+    const double half = std::sqrt((1.0 - r_min2) / alpha), mid = -beta / alpha;
+    return concentration_g_m3 * std::max(0.0, std::min(len, mid + half) - std::max(0.0, mid - half));
+  }
+  // integral of exp(-alpha (t - mid)^2 / 2): sqrt(pi / (2 alpha)) (erf(x1) - erf(x0)),
+  // x = sqrt(alpha / 2) (t - mid); through erfc where both ends lie on one side,
+  // so that far from the centre the difference keeps its digits.
+  const double k = std::sqrt(0.5 * alpha);
+  const double x0 = k * beta / alpha, x1 = k * (len + beta / alpha);
+  double span;
+  if (x0 > 0.0) span = std::erfc(x0) - std::erfc(x1);
+  else if (x1 < 0.0) span = std::erfc(-x1) - std::erfc(-x0);
+  else span = std::erf(x1) - std::erf(x0);
+  return concentration_g_m3 * std::exp(-0.5 * r_min2) * std::sqrt(std::numbers::pi / (2.0 * alpha)) * span;
+}
+
 double HeightfieldDesc::height_at(double x, double y) const {
   double dhdx, dhdy;
   return height_and_slope(x, y, dhdx, dhdy);

@@ -56,6 +56,11 @@ struct PlumeDesc {
   // Mineral concentration at p, g/m^3. Gaussian: c exp(-r^2 / 2), r the distance
   // in units of the radii (ellipsoid) or the largest scaled axis distance (box).
   double concentration_at(const Vec3& p) const;
+  // The integral of the concentration along the segment from a to b, g/m^2,
+  // in closed form where there is one: a Gaussian ellipsoid (error
+  // functions), a uniform ellipsoid or box (the chord). A Gaussian box has
+  // none (nullopt).
+  std::optional<double> column(const Vec3& a, const Vec3& b) const;
 };
 
 // Seeded procedural ripples: sum of `octaves` sinusoids around a main direction.

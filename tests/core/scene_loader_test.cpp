@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "murk/core/scene/random.h"
+
 using namespace murk::scene;
 
 namespace {
@@ -255,4 +257,36 @@ TEST(SceneGeometry, PlumeProfiles) {
   p.profile = PlumeProfile::uniform;
   EXPECT_DOUBLE_EQ(p.concentration_at(Vec3(2.9, 2, 0.5)), 4.0);
   EXPECT_DOUBLE_EQ(p.concentration_at(Vec3(1, 3.1, 0.5)), 0.0);
+}
+
+TEST(SceneGeometry, PlumeColumnIsTheConcentrationsLineIntegral) {
+  // Against a fine midpoint rule, for segments through, beside and far from
+  // the plume, each shape and profile with a closed form.
+  SplitMix64 rng(17);
+  for (auto shape : {PlumeShape::ellipsoid, PlumeShape::box})
+    for (auto profile : {PlumeProfile::gaussian, PlumeProfile::uniform}) {
+      PlumeDesc p;
+      p.shape = shape;
+      p.profile = profile;
+      p.center = Vec3(1, 0, 0.3);
+      p.radii = Vec3(1.5, 1.0, 0.5);
+      p.concentration_g_m3 = 5.0;
+      for (int k = 0; k < 40; ++k) {
+        const Vec3 a(8 * rng.uniform() - 4, 8 * rng.uniform() - 4, 4 * rng.uniform());
+        const Vec3 b(8 * rng.uniform() - 4, 8 * rng.uniform() - 4, 4 * rng.uniform());
+        const auto col = p.column(a, b);
+        if (shape == PlumeShape::box && profile == PlumeProfile::gaussian) {
+          EXPECT_FALSE(col.has_value());
+          continue;
+        }
+        ASSERT_TRUE(col.has_value());
+        const int n = 200000;
+        double sum = 0.0;
+        for (int i = 0; i < n; ++i) sum += p.concentration_at(a + (i + 0.5) / n * (b - a));
+        const double expected = sum * (b - a).norm() / n;
+        // The midpoint rule's error at a uniform profile's edges is one step's worth.
+        const double tol = profile == PlumeProfile::uniform ? 4 * 5.0 * (b - a).norm() / n : 1e-9 + 1e-7 * expected;
+        EXPECT_NEAR(*col, expected, tol) << "shape " << int(shape) << " profile " << int(profile) << " segment " << k;
+      }
+    }
 }
