@@ -66,6 +66,11 @@ struct SceneCase {
   std::string name;
   Eigen::Vector3d position;
   double yaw_deg = 0.0;
+  // Its seabed from photons traced forward (as --forward-seabed), and its
+  // frame reference given this many times the budget: a scene whose light
+  // reaches the seabed through a thick layer (turbid_plume, docs/tradeoff.md).
+  bool forward_seabed = false;
+  double reference_scale = 1.0;
 };
 
 // The scene text with its solver overrides removed (so presets apply) and,
@@ -292,8 +297,8 @@ int main(int argc, char** argv) {
   long long probe_paths = 40000;
   // The seabed reference from photons traced forward from the lamps
   // (reference::forward_downwelling) instead of paths traced back from the
-  // points; and the seabed alone, without the frame (turbid_plume, whose frame
-  // reference does not converge: docs/tradeoff.md).
+  // points, for every scene (turbid_plume always has it); and the seabed
+  // alone, without the frame.
   bool forward_seabed = false, seabed_only = false;
   long long photons = 8000000;
   std::vector<int> ref_bands = {2, 5, 8};  // 440, 500, 560 nm of the example scenes' 11 bands
@@ -326,7 +331,7 @@ int main(int argc, char** argv) {
       {"paper_clear_ocean", {0.5, 0.0, 1.5}},
       {"auv_survey", {0.0, 0.0, 2.0}},
       {"shallow_sun", {5.0, 5.0, 1.5}},
-      {"turbid_plume", {0.5, 0.0, 1.5}},
+      {"turbid_plume", {0.5, 0.0, 1.5}, 0.0, true, 10.0},
   };
   if (!only.empty())
     std::erase_if(cases, [&](const SceneCase& c) { return std::find(only.begin(), only.end(), c.name) == only.end(); });
@@ -376,9 +381,11 @@ int main(int argc, char** argv) {
       for (int j = 0; j < 3; ++j)
         ref.seabed_points.push_back(clear_seabed_point(objects, lo.x() + size.x() * (0.25 + 0.25 * i),
                                                        lo.y() + size.y() * (0.25 + 0.25 * j), lo.z()));
-    std::string key = sc.name + "_" + std::to_string(int(reference_seconds)) + "s_" + std::to_string(probe_paths);
+    const bool forward = forward_seabed || sc.forward_seabed;
+    const double budget = reference_seconds * sc.reference_scale;
+    std::string key = sc.name + "_" + std::to_string(int(budget)) + "s_" + std::to_string(probe_paths);
     for (int b : ref_bands) key += "_" + std::to_string(b);
-    if (forward_seabed) key += "_forward" + std::to_string(photons) + "_r10";
+    if (forward) key += "_forward" + std::to_string(photons) + "_r10";
     if (seabed_only) key += "_seabed";
     const std::string cache = out_dir + "/cache/" + key + ".bin";
     if (!load_cache(cache, ref)) {
@@ -395,15 +402,15 @@ int main(int argc, char** argv) {
         const double t4 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
         fo.paths_per_pixel = 20;
         const double t20 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
-        const double per_path = std::max(1e-6 * reference_seconds, (t20 - t4) / 16.0);
+        const double per_path = std::max(1e-6 * budget, (t20 - t4) / 16.0);
         long long n = 16;
-        while (t4 + per_path * double(2 * n) <= reference_seconds && n < (1 << 24)) n *= 2;
+        while (t4 + per_path * double(2 * n) <= budget && n < (1 << 24)) n *= 2;
         fo.paths_per_pixel = int(n);
         fo.seed = 1;
         ref.frame = reference::reference_frame(base, pose, camera, mount, fo);
       }
       const auto t0 = Clock::now();
-      if (forward_seabed) {
+      if (forward) {
         reference::ForwardOptions fw;
         fw.photons = photons;
         // Disks of 10 cm: clear of the objects (clear_seabed_point keeps 15 cm),

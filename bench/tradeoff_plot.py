@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Error against time from bench/tradeoff's CSV, with the Pareto front marked.
 
-    /usr/bin/python3 bench/tradeoff_plot.py DIR/tradeoff.csv docs/tradeoff.png
+    /usr/bin/python3 bench/tradeoff_plot.py DIR/tradeoff.csv docs/tradeoff.png [--skip SCENE ...]
 
 Needs Debian's python3-matplotlib (scripts/install-deps.sh installs it).
 x: DOM solve time plus the render time of one 320 x 240 frame, summed over
 the scenes; y: the mean over the scenes of the seabed irradiance RMSE and of
 the frame RMSE less the reference's own noise (see docs/tradeoff.md for both).
+--skip leaves scenes out (turbid_plume, whose reference noise would swamp the
+others' means).
 """
 import csv
 import sys
@@ -18,8 +20,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def main(src, dst):
-    rows = list(csv.DictReader(open(src)))
+def main(src, dst, skip):
+    rows = [r for r in csv.DictReader(open(src)) if r["scene"] not in skip]
     by_setting = defaultdict(list)
     for r in rows:
         by_setting[(r["sweep"], r["setting"])].append(r)
@@ -55,4 +57,6 @@ def main(src, dst):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    args = sys.argv[1:]
+    skip = {args[i + 1] for i, a in enumerate(args) if a == "--skip" and i + 1 < len(args)}
+    main(args[0], args[1], skip)

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
+#include "murk/core/optics/water_iop.h"
 #include "murk/core/scene/scene_loader.h"
 #include "murk/core/solver/light_field.h"
 #include "murk/core/solver/solver.h"
@@ -19,6 +21,20 @@ seabed: {albedo: sand}
 lights: [{type: point, position: [0, 0, 2.5], power_w: 50}]
 solver: {grid: [16, 16, 12], directions: S8, sh_order: 5}
 )";
+
+// A Gaussian mineral plume of the given shape near a muddy seabed, a point lamp above.
+std::string plume_scene(const std::string& shape) {
+  return R"(
+domain: {size: [4, 4, 3], origin: [-2, -2, 0]}
+spectrum: {bands: [550]}
+water:
+  bio_optical: {chlorophyll: 1.0, minerals: 0.5}
+  plume: {shape: )" +
+         shape + R"(, profile: gaussian, center: [0.5, 0, 0.3], radii: [1.0, 0.8, 0.4], concentration: 5}
+seabed: {albedo: mud}
+lights: [{type: point, position: [0, 0, 2.5], power_w: 20}]
+)";
+}
 }  // namespace
 
 TEST(PathTracer, NoScatteringMeansNoDiffuseLight) {
@@ -64,19 +80,37 @@ lights: [{type: point, position: [0.1, -0.2, 2.5], power_w: 10}]
   }
 }
 
+TEST(PathTracer, DirectLightThroughAGaussianPlumeIsExact) {
+  // A Gaussian ellipsoid's column has a closed form, so the direct beam
+  // through it is exact: e^-(water's c r + minerals' c column), whatever the seed.
+  const auto s = scene::load_scene_string(plume_scene("ellipsoid"));
+  const Eigen::Vector3d p(0.6, 0.1, 0.4), lamp(0, 0, 2.5);
+  // The plume's minerals per g/m^3: the scene's water with and without 1 g/m^3 more.
+  const auto with = optics::add_minerals(optics::make_water_iop(s.water, s.wavelengths), 1.0, optics::PhaseDesc{});
+  const auto without = optics::make_water_iop(s.water, s.wavelengths);
+  const double c_water = without.sigma_a[0] + without.sigma_s[0];
+  const double c_mineral = with.sigma_a[0] + with.sigma_s[0] - c_water;
+  const int n = 100000;
+  double column = 0.0;
+  for (int i = 0; i < n; ++i) column += s.plume->concentration_at(lamp + (i + 0.5) / n * (p - lamp));
+  column *= (p - lamp).norm() / n;
+  const double r = (p - lamp).norm();
+  const auto& l = std::get<scene::LampDesc>(s.lights[0].light);
+  const double expected = l.intensity_w_sr[0] / (r * r) * std::exp(-c_water * r - c_mineral * column);
+  reference::ReferenceOptions o;
+  o.paths = 100;
+  for (std::uint64_t seed : {1, 2}) {
+    o.seed = seed;
+    const auto probe = reference::reference_probe(s, p, {}, o);
+    EXPECT_NEAR(probe.direct_scalar[0] / expected, 1.0, 1e-6) << "seed " << seed;
+  }
+}
+
 TEST(PathTracer, SeedsAgreeWithinTheirErrorsThroughAPlume) {
-  // Through a plume the direct beam's transmittance is a ratio-tracking
-  // estimate: its spread must be in the standard error (drawn once, it was
-  // not, and seeds disagreed by 20 % with 0.3 % errors).
-  const auto s = scene::load_scene_string(R"(
-domain: {size: [4, 4, 3], origin: [-2, -2, 0]}
-spectrum: {bands: [550]}
-water:
-  bio_optical: {chlorophyll: 1.0, minerals: 0.5}
-  plume: {shape: ellipsoid, profile: gaussian, center: [0.5, 0, 0.3], radii: [1.0, 0.8, 0.4], concentration: 5}
-seabed: {albedo: mud}
-lights: [{type: point, position: [0, 0, 2.5], power_w: 20}]
-)");
+  // Through a Gaussian box plume the direct beam's transmittance is a
+  // ratio-tracking estimate: its spread must be in the standard error (drawn
+  // once, it was not, and seeds disagreed by 20 % with 0.3 % errors).
+  const auto s = scene::load_scene_string(plume_scene("box"));
   reference::ReferenceOptions o;
   o.paths = 20000;
   double chi2 = 0.0;
