@@ -126,7 +126,7 @@ BandFrame render_bands(const solver::LightField& field, const Pose& pose, const 
     const auto t0 = Clock::now();
     field.add_stored_light(origin, d, length[px], o, r);
     const auto t1 = Clock::now();
-    field.add_vehicle_veil(origin, d, length[px], o, r);
+    field.add_lamp_veil(origin, d, length[px], o, r);
     t.march += std::chrono::duration<double>(t1 - t0).count();
     t.veil += since(t1);
   };

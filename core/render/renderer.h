@@ -2,7 +2,7 @@
 // Camera frames through a solved volume (docs/renderer.md): one ray per pixel
 // to the surface it ends on, lit per pixel (direct beams with shadows, cones
 // and inverse squares, plus the solved diffuse irradiance); the light
-// scattered into the rays (the stored SH sources and the vehicle lamps' veil)
+// scattered into the rays (the stored SH sources and the lamps' veil)
 // on a coarser lattice of pixels, interpolated with the rays' lengths; then the
 // sensor: band radiances -> channel values with exposure, gain and vignetting.
 
@@ -68,7 +68,7 @@ struct RenderOptions {
 struct RenderTimes {
   double surfaces = 0.0;  // tracing to the surfaces and lighting them
   double march = 0.0;     // the stored sources along lattice rays
-  double veil = 0.0;      // the vehicle lamps' single scattering along lattice rays
+  double veil = 0.0;      // the lamps' single scattering along lattice rays
   double interpolation = 0.0;
   double blur = 0.0;      // the peak's distance blur
   RenderTimes& operator+=(const RenderTimes& o);

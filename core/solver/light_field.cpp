@@ -17,12 +17,13 @@ namespace murk::solver {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-constexpr int kMaxStride = 96;      // BandVector's capacity, a multiple of 4
+constexpr int kMaxStride = 96;       // BandVector's capacity, a multiple of 4
 constexpr int kPhaseEntries = 1024;  // per band and water kind
 constexpr int kVeilNodes = 8;        // Gauss-Legendre nodes per smooth piece of a veil integral
 constexpr int kMaxCoef = 625;        // SH order 24
 constexpr double kMaxPhi = 0.5, kMaxTau = 1.0;  // the veil's pieces: radians, optical depth
-constexpr double kAttenuationStep = 0.01;        // m; linear between entries: relative error (K' step)^2 / 8
+constexpr double kAttenuationStep =
+    0.01;  // m; linear between entries: relative error (K' step)^2 / 8
 using Vec3 = Eigen::Vector3d;
 
 // e^x for x <= 0 to 1.2e-7 relative (Cephes' expf polynomial on [-ln2/2,
@@ -74,8 +75,8 @@ double heading_of(const scene::VehicleDesc& v) {
 
 // Where ray p + t d (0 <= t <= t_max) is inside the grid's box (periodic sides
 // do not bound it); false if nowhere.
-bool clip_to_box(const Grid& g, const Boundaries& b, const Vec3& p, const Vec3& d, double t_max, double& t0,
-                 double& t1) {
+bool clip_to_box(const Grid& g, const Boundaries& b, const Vec3& p, const Vec3& d, double t_max,
+                 double& t0, double& t1) {
   t0 = 0.0;
   t1 = t_max;
   const Vec3 lo = g.origin, hi = g.origin + g.extent();
@@ -120,7 +121,8 @@ struct TauGrid {
         w *= hi ? f[a] : 1.0 - f[a];
       }
       if (w == 0.0) continue;
-      const float* t = tau.data() + (std::size_t(idx[0]) + std::size_t(n[0]) * (idx[1] + std::size_t(n[1]) * idx[2])) *
+      const float* t = tau.data() + (std::size_t(idx[0]) +
+                                     std::size_t(n[0]) * (idx[1] + std::size_t(n[1]) * idx[2])) *
                                         std::size_t(stride);
       const auto wf = static_cast<float>(w);
       for (int k = 0; k < stride; ++k) out[k] += wf * t[k];
@@ -157,8 +159,18 @@ struct TauTrack {
   }
 };
 
+// P_0(mu) .. P_L(mu) by Bonnet's recursion.
+void legendre_polynomials(double mu, std::vector<double>& p) {
+  p[0] = 1.0;
+  if (p.size() > 1) p[1] = mu;
+  for (std::size_t l = 2; l < p.size(); ++l) {
+    const auto n = static_cast<double>(l);
+    p[l] = ((2.0 * n - 1.0) * mu * p[l - 1] - (n - 1.0) * p[l - 2]) / n;
+  }
+}
+
 const std::array<double, kVeilNodes * 2>& gauss_nodes() {
-  static const std::array<double, kVeilNodes * 2> nodes = [] {
+  static const std::array<double, kVeilNodes* 2> nodes = [] {
     std::vector<double> x, w;
     optics::gauss_legendre(kVeilNodes, x, w);
     std::array<double, kVeilNodes * 2> r{};
@@ -197,12 +209,16 @@ struct Clearance {
   double cell = 1.0, per_cell = 1.0;  // and its inverse (clear() runs per pixel)
   int nx = 0, ny = 0;
   double top = -std::numeric_limits<double>::infinity();  // the highest point of any object
-  std::vector<float> distance;  // per cell: a lower bound of the horizontal distance to every object
+  std::vector<float>
+      distance;  // per cell: a lower bound of the horizontal distance to every object
 
   explicit Clearance(const scene::SceneDesc& sc) {
     // Every object's footprint: segments (cable capsules, rocks as points) with
     // a radius, and boxes.
-    struct Segment { Eigen::Vector2d a, b; double r; };
+    struct Segment {
+      Eigen::Vector2d a, b;
+      double r;
+    };
     std::vector<Segment> segments;
     std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> boxes;
     for (const auto& obj : sc.objects) {
@@ -239,7 +255,8 @@ struct Clearance {
           const double f = l2 > 0.0 ? std::clamp((q - sg.a).dot(ab) / l2, 0.0, 1.0) : 0.0;
           d = std::min(d, (q - sg.a - f * ab).norm() - sg.r);
         }
-        for (const auto& [blo, bhi] : boxes) d = std::min(d, (q - q.cwiseMax(blo).cwiseMin(bhi)).norm());
+        for (const auto& [blo, bhi] : boxes)
+          d = std::min(d, (q - q.cwiseMax(blo).cwiseMin(bhi)).norm());
         distance[std::size_t(j) * nx + i] = static_cast<float>(d - half_diagonal);
       }
   }
@@ -266,7 +283,7 @@ struct Clearance {
 
 struct LightField::Shared {
   scene::SceneDesc scene;  // a copy: a field outlives the volume it was made from
-  bool split = false;
+  bool split = false, world_split = false;
   Grid grid;
   Boundaries bounds;
   scene::ObjectSet objects;
@@ -287,19 +304,31 @@ struct LightField::Shared {
   // x = ((1 - mu) / 2)^(1/4) in [0, 1], fine near the forward peak. Kind 0 is
   // the base water, then the layers, then the plume's minerals.
   std::vector<float> phase;
+  // The same layout for the phase functions the solve scattered with: delta-M
+  // truncated to the SH order, sum over l <= L of (2l + 1) / 4pi (chi_l - f) P_l,
+  // on the unscaled b (so mixtures of kinds add). Irradiances use it: the
+  // truncated peak already travels with the direct beams. It rings below zero
+  // in places; irradiances integrate it unclamped, as the solve's moments are.
+  std::vector<float> phase_truncated;
   int kinds = 1, mineral_kind = -1;
   std::vector<std::uint8_t> voxel_kind;  // varying water
-  std::vector<float> mineral;            // varying water with a plume: minerals' share of b, [voxel][stride]
+  std::vector<float> mineral;  // varying water with a plume: minerals' share of b, [voxel][stride]
   Vec3 solve_position = Vec3::Zero();
   double solve_heading = 0.0;
-  std::vector<Vec3> lamp_offsets;  // the lamps' periodic copies (solver::lamp_images); {0} with open sides
+  std::vector<Vec3>
+      lamp_offsets;  // the lamps' periodic copies (solver::lamp_images); {0} with open sides
   // Uniform water: e^{-K' s} per band over s in steps of kAttenuationStep, to
   // twice the domain's diagonal ([entry][stride]): direct light and the veil.
   std::vector<float> attenuation;
+  // Varying water with world_split: optical depth to each world lamp, per
+  // scene light (empty for the others), at every voxel corner.
+  std::vector<TauGrid> world_tau;
 
   explicit Shared(const SolvedVolume& v);
   std::size_t cell(std::size_t voxel) const { return uniform ? 0 : voxel; }
-  const float* kt_at(std::size_t voxel) const { return kt.data() + cell(voxel) * std::size_t(stride); }
+  const float* kt_at(std::size_t voxel) const {
+    return kt.data() + cell(voxel) * std::size_t(stride);
+  }
 
  private:
   void load_sources(const SolvedVolume& v);
@@ -307,7 +336,13 @@ struct LightField::Shared {
 };
 
 LightField::Shared::Shared(const SolvedVolume& v)
-    : scene(v.scene), split(v.vehicle_split), grid(v.grid), bounds(boundaries_of(v.scene.domain)), objects(v.scene), clearance(v.scene) {
+    : scene(v.scene),
+      split(v.vehicle_split),
+      world_split(v.world_split),
+      grid(v.grid),
+      bounds(boundaries_of(v.scene.domain)),
+      objects(v.scene),
+      clearance(v.scene) {
   for (const auto& b : v.bands) media.push_back(b.medium);
   nb = static_cast<int>(v.bands.size());
   stride = (nb + 3) / 4 * 4;
@@ -315,7 +350,8 @@ LightField::Shared::Shared(const SolvedVolume& v)
   order = v.sh_order;
   ncoef = sh_count(order);
   if (ncoef > kMaxCoef) throw std::invalid_argument("light field: SH order above 24");
-  uniform = std::all_of(media.begin(), media.end(), [](const BandMedium& m) { return m.stride == 0; });
+  uniform =
+      std::all_of(media.begin(), media.end(), [](const BandMedium& m) { return m.stride == 0; });
   lamp_offsets = lamp_images(grid, bounds, media, kFrameLampImageDepth);
   const std::size_t cells = uniform ? 1 : grid.count();
   kt.assign(cells * stride, 0.0f);
@@ -338,7 +374,8 @@ LightField::Shared::Shared(const SolvedVolume& v)
     attenuation.resize(n * stride);
     for (std::size_t i = 0; i < n; ++i)
       for (int k = 0; k < stride; ++k)
-        attenuation[i * stride + k] = std::exp(-kt[k] * static_cast<float>(double(i) * kAttenuationStep));
+        attenuation[i * stride + k] =
+            std::exp(-kt[k] * static_cast<float>(double(i) * kAttenuationStep));
   }
   seabed_albedo.assign(std::size_t(stride), 0.0f);
   if (v.scene.seabed)
@@ -385,7 +422,8 @@ void LightField::Shared::build_phase_tables(const SolvedVolume& v) {
   std::vector<optics::WaterIop> waters;
   waters.push_back(optics::make_water_iop(sc.water, sc.wavelengths));
   if (!uniform)
-    for (const auto& l : sc.layers) waters.push_back(optics::make_water_iop(l.water, sc.wavelengths));
+    for (const auto& l : sc.layers)
+      waters.push_back(optics::make_water_iop(l.water, sc.wavelengths));
   for (const auto& w : waters) kind_phase.push_back(w.phase);
   if (!uniform && sc.plume) {
     mineral_kind = static_cast<int>(kind_phase.size());
@@ -393,13 +431,25 @@ void LightField::Shared::build_phase_tables(const SolvedVolume& v) {
   }
   kinds = static_cast<int>(kind_phase.size());
   phase.assign(std::size_t(kinds) * kPhaseEntries * stride, 0.0f);
+  phase_truncated.assign(phase.size(), 0.0f);
+  std::vector<double> legendre(std::size_t(order) + 1);
   for (int kind = 0; kind < kinds; ++kind)
-    for (int i = 0; i < kPhaseEntries; ++i) {
-      const double x = double(i) / (kPhaseEntries - 1);
-      const double theta = 2.0 * std::asin(std::min(1.0, x * x));  // sin(theta / 2) = x^2
-      for (int k = 0; k < nb; ++k)
-        phase[(std::size_t(kind) * kPhaseEntries + i) * stride + k] =
-            static_cast<float>(kind_phase[kind][k].eval_angle(theta));
+    for (int k = 0; k < nb; ++k) {
+      const std::vector<double> chi = kind_phase[kind][k].legendre_moments(order + 1);
+      const double f = v.report.settings.delta_m
+                           ? std::clamp(chi[std::size_t(order) + 1], 0.0, 1.0 - 1e-9)
+                           : 0.0;
+      for (int i = 0; i < kPhaseEntries; ++i) {
+        const double x = double(i) / (kPhaseEntries - 1);
+        const double theta = 2.0 * std::asin(std::min(1.0, x * x));  // sin(theta / 2) = x^2
+        const std::size_t at = (std::size_t(kind) * kPhaseEntries + i) * stride + k;
+        phase[at] = static_cast<float>(kind_phase[kind][k].eval_angle(theta));
+        legendre_polynomials(std::cos(theta), legendre);
+        double p = 0.0;
+        for (int l = 0; l <= order; ++l)
+          p += (2 * l + 1) / (4.0 * kPi) * (chi[std::size_t(l)] - f) * legendre[std::size_t(l)];
+        phase_truncated[at] = static_cast<float>(p);
+      }
     }
   if (uniform) return;
   // Which water each voxel holds (as build_media decides), and the plume's share of its scattering.
@@ -410,7 +460,8 @@ void LightField::Shared::build_phase_tables(const SolvedVolume& v) {
     const double z = grid.centre(0, 0, kz).z();
     std::uint8_t kind = 0;
     for (std::size_t l = 0; l < sc.layers.size(); ++l)
-      if (z >= sc.layers[l].z_min && z < sc.layers[l].z_max) kind = static_cast<std::uint8_t>(l + 1);
+      if (z >= sc.layers[l].z_min && z < sc.layers[l].z_max)
+        kind = static_cast<std::uint8_t>(l + 1);
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < grid.nx; ++i) {
         const std::size_t vox = grid.index(i, j, kz);
@@ -418,7 +469,8 @@ void LightField::Shared::build_phase_tables(const SolvedVolume& v) {
         if (!sc.plume) continue;
         for (int k = 0; k < nb; ++k) {
           const double b = double(sigma_s[vox * stride + k]), bw = waters[kind].sigma_s[k];
-          mineral[vox * stride + k] = b > 0.0 ? static_cast<float>(std::clamp(1.0 - bw / b, 0.0, 1.0)) : 0.0f;
+          mineral[vox * stride + k] =
+              b > 0.0 ? static_cast<float>(std::clamp(1.0 - bw / b, 0.0, 1.0)) : 0.0f;
         }
       }
   }
@@ -432,7 +484,7 @@ struct LightField::Pose {
   std::vector<Lamp> lamps;      // every lamp, world frame
   std::vector<int> veil_lamps;  // the lamps whose first scattering is computed along rays
   struct Sun {
-    Vec3 direction;          // of travel in the water
+    Vec3 direction;                 // of travel in the water
     std::vector<float> irradiance;  // on a plane facing the beam, before attenuation
   };
   std::vector<Sun> suns;
@@ -441,8 +493,12 @@ struct LightField::Pose {
   Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
   Vec3 position = Vec3::Zero();
   bool moved = false;
-  std::vector<TauGrid> lamp_tau;  // varying water: optical depth to each veil lamp
-  std::vector<float> seabed;      // diffuse seabed irradiance, the vehicle lamps' share moved: [column][stride]
+  // Varying water: optical depth to each veil lamp (world lamps' in Shared,
+  // the vehicle lamps' in own_tau).
+  std::vector<const TauGrid*> lamp_tau;
+  std::vector<TauGrid> own_tau;
+  std::vector<float>
+      seabed;  // diffuse seabed irradiance, the vehicle lamps' share moved: [column][stride]
 
   Vec3 to_solve(const Shared& s, const Vec3& x) const {
     Vec3 r = x - position;
@@ -456,18 +512,20 @@ struct LightField::Pose {
 namespace {
 
 // Optical depth of every band along a straight path inside the grid.
-void optical_depth(const LightField::Shared& s, const Vec3& from, const Vec3& d, double len, float* tau) {
+void optical_depth(const LightField::Shared& s, const Vec3& from, const Vec3& d, double len,
+                   float* tau) {
   for (int k = 0; k < s.stride; ++k) tau[k] = 0.0f;
   if (s.uniform) {
     for (int k = 0; k < s.stride; ++k) tau[k] = s.kt[k] * static_cast<float>(len);
     return;
   }
-  march(s.grid, s.bounds.periodic_x, s.bounds.periodic_y, from, d, len, [&](std::size_t v, double l) {
-    const float* kt = s.kt_at(v);
-    const auto lf = static_cast<float>(l);
-    for (int k = 0; k < s.stride; ++k) tau[k] += kt[k] * lf;
-    return true;
-  });
+  march(s.grid, s.bounds.periodic_x, s.bounds.periodic_y, from, d, len,
+        [&](std::size_t v, double l) {
+          const float* kt = s.kt_at(v);
+          const auto lf = static_cast<float>(l);
+          for (int k = 0; k < s.stride; ++k) tau[k] += kt[k] * lf;
+          return true;
+        });
 }
 
 // Uniform water: e^{-K' len} per band, from the table (or computed past its end).
@@ -487,7 +545,8 @@ inline void attenuate(const LightField::Shared& s, double len, float* out) {
 }
 
 // exp(-integral of K') along a straight path inside the grid, per band.
-void transmit(const LightField::Shared& s, const Vec3& from, const Vec3& d, double len, float* out) {
+void transmit(const LightField::Shared& s, const Vec3& from, const Vec3& d, double len,
+              float* out) {
   if (s.uniform) {
     attenuate(s, len, out);
     return;
@@ -497,9 +556,11 @@ void transmit(const LightField::Shared& s, const Vec3& from, const Vec3& d, doub
 }
 
 // Bilinear between column centres of a [column][stride] table at (x, y).
-void column_lookup(const LightField::Shared& s, const std::vector<float>& table, const Vec3& q, float* out) {
+void column_lookup(const LightField::Shared& s, const std::vector<float>& table, const Vec3& q,
+                   float* out) {
   const Grid& g = s.grid;
-  const double u = (q.x() - g.origin.x()) / g.voxel.x() - 0.5, v = (q.y() - g.origin.y()) / g.voxel.y() - 0.5;
+  const double u = (q.x() - g.origin.x()) / g.voxel.x() - 0.5,
+               v = (q.y() - g.origin.y()) / g.voxel.y() - 0.5;
   auto axis = [](double c, int n, bool periodic, int& i0, int& i1, double& f) {
     const double fl = std::floor(c);
     f = c - fl;
@@ -527,21 +588,36 @@ void column_lookup(const LightField::Shared& s, const std::vector<float>& table,
   for (int k = 0; k < st; ++k) out[k] += wa * a[k] + wb * b[k] + wc * c[k] + wd * d[k];
 }
 
-TauGrid lamp_tau_grid(const LightField::Shared& s, const Vec3& lamp) {
+// A moving lamp's lattice is rebuilt every frame, so it is coarse: at most 24
+// cell-centred nodes per axis. A lamp that stays put gets one node per voxel
+// corner, once: within a voxel K' is constant, so the depth is close to linear
+// there, where a coarser lattice blurs the kink at a turbid layer's top by a
+// voxel (measured: frames in turbid_plume 3-6 % too dark).
+TauGrid lamp_tau_grid(const LightField::Shared& s, const Vec3& lamp, bool corners) {
   TauGrid t;
   const int n[3] = {s.grid.nx, s.grid.ny, s.grid.nz};
-  for (int a = 0; a < 3; ++a) t.n[a] = std::min(n[a], 24);
-  t.origin = s.grid.origin;
-  t.step = s.grid.extent().cwiseQuotient(Vec3(t.n[0], t.n[1], t.n[2]));
+  for (int a = 0; a < 3; ++a) t.n[a] = corners ? n[a] + 1 : std::min(n[a], 24);
+  if (corners) {
+    t.step = s.grid.voxel;
+    t.origin = s.grid.origin - 0.5 * t.step;  // node i at origin + i voxels
+  } else {
+    t.origin = s.grid.origin;
+    t.step = s.grid.extent().cwiseQuotient(Vec3(t.n[0], t.n[1], t.n[2]));
+  }
   t.stride = s.stride;
   t.tau.assign(std::size_t(t.n[0]) * t.n[1] * t.n[2] * s.stride, 0.0f);
   for (int k = 0; k < t.n[2]; ++k)
     for (int j = 0; j < t.n[1]; ++j)
       for (int i = 0; i < t.n[0]; ++i) {
-        const Vec3 q = t.origin + t.step.cwiseProduct(Vec3(i + 0.5, j + 0.5, k + 0.5));
+        Vec3 q = t.origin + t.step.cwiseProduct(Vec3(i + 0.5, j + 0.5, k + 0.5));
+        // Corners on the box's faces, nudged inside for the march.
+        q = q.cwiseMax(s.grid.origin + 1e-9 * s.grid.voxel)
+                .cwiseMin(s.grid.origin + s.grid.extent() - 1e-9 * s.grid.voxel);
         const Vec3 to = q - lamp;
         const double r = to.norm();
-        float* out = t.tau.data() + (std::size_t(i) + std::size_t(t.n[0]) * (j + std::size_t(t.n[1]) * k)) * s.stride;
+        float* out =
+            t.tau.data() +
+            (std::size_t(i) + std::size_t(t.n[0]) * (j + std::size_t(t.n[1]) * k)) * s.stride;
         if (r > 1e-12) optical_depth(s, lamp, to / r, r, out);
       }
   return t;
@@ -549,7 +625,17 @@ TauGrid lamp_tau_grid(const LightField::Shared& s, const Vec3& lamp) {
 
 }  // namespace
 
-LightField::LightField(const SolvedVolume& volume) : shared_(std::make_shared<const Shared>(volume)) {
+LightField::LightField(const SolvedVolume& volume) {
+  auto shared = std::make_shared<Shared>(volume);
+  if (shared->world_split && !shared->uniform)
+    for (const auto& l : shared->scene.lights) {
+      const auto* lamp = std::get_if<scene::LampDesc>(&l.light);
+      shared->world_tau.push_back(
+          lamp && lamp->mount == scene::Mount::world
+              ? lamp_tau_grid(*shared, scene::world_position(*lamp, shared->scene.vehicle), true)
+              : TauGrid{});
+    }
+  shared_ = std::move(shared);
   *this = moved(volume.scene.vehicle);
 }
 
@@ -559,29 +645,37 @@ LightField LightField::moved(const scene::VehicleDesc& vehicle) const {
   pose->vehicle = vehicle;
   const scene::SceneDesc& sc = s.scene;
   const Boundaries& b = s.bounds;
+  std::vector<std::size_t> veil_light;  // the scene light of each veil lamp
   for (const auto& l : sc.lights) {
     if (const auto* lamp = std::get_if<scene::LampDesc>(&l.light)) {
       Lamp m;
       m.pos = scene::world_position(*lamp, vehicle);
-      m.axis = lamp->mount == scene::Mount::vehicle ? (scene::world_from_vehicle(vehicle) * lamp->direction).normalized()
-                                                    : lamp->direction.normalized();
+      m.axis = lamp->mount == scene::Mount::vehicle
+                   ? (scene::world_from_vehicle(vehicle) * lamp->direction).normalized()
+                   : lamp->direction.normalized();
       m.spot = lamp->spot;
       m.vehicle = lamp->mount == scene::Mount::vehicle;
       m.cos_inner = std::cos(lamp->inner_deg * kPi / 180.0);
       m.cos_outer = std::cos(lamp->outer_deg * kPi / 180.0);
       m.intensity.assign(std::size_t(s.stride), 0.0f);
-      for (int k = 0; k < s.nb; ++k) m.intensity[k] = s.visible[k] * static_cast<float>(lamp->intensity_w_sr[k]);
+      for (int k = 0; k < s.nb; ++k)
+        m.intensity[k] = s.visible[k] * static_cast<float>(lamp->intensity_w_sr[k]);
       // A spot's copies whose outer cone misses the domain's bounding sphere send nothing.
       const Vec3 centre = s.grid.origin + 0.5 * s.grid.extent();
       const double radius = 0.5 * s.grid.extent().norm(), outer = lamp->outer_deg * kPi / 180.0;
       for (const Vec3& off : s.lamp_offsets) {
         const Vec3 to = centre - (m.pos + off);
         const double dist = to.norm();
-        const bool reaches = !m.spot || dist <= radius ||
-                             std::acos(std::clamp(to.dot(m.axis) / dist, -1.0, 1.0)) - std::asin(radius / dist) < outer;
+        const bool reaches =
+            !m.spot || dist <= radius ||
+            std::acos(std::clamp(to.dot(m.axis) / dist, -1.0, 1.0)) - std::asin(radius / dist) <
+                outer;
         if (off.isZero() || reaches) m.copies.push_back(off);
       }
-      if (m.vehicle && s.split) pose->veil_lamps.push_back(static_cast<int>(pose->lamps.size()));
+      if (m.vehicle ? s.split : s.world_split) {
+        pose->veil_lamps.push_back(static_cast<int>(pose->lamps.size()));
+        veil_light.push_back(static_cast<std::size_t>(&l - sc.lights.data()));
+      }
       pose->lamps.push_back(std::move(m));
     } else if (const auto* sun = std::get_if<scene::SunDesc>(&l.light)) {
       const SunInWater sw = sun_in_water(*sun, b);
@@ -589,17 +683,29 @@ LightField LightField::moved(const scene::VehicleDesc& vehicle) const {
       // Horizontal irradiance is kept through the surface (times T); on a plane
       // facing the refracted beam it is that over the beam's cosine.
       for (int k = 0; k < s.nb; ++k)
-        beam.irradiance[k] = s.visible[k] * static_cast<float>(sun->irradiance_w_m2[k] * sw.cos_air *
-                                                                sw.transmitted / -sw.direction.z());
+        beam.irradiance[k] =
+            s.visible[k] * static_cast<float>(sun->irradiance_w_m2[k] * sw.cos_air *
+                                              sw.transmitted / -sw.direction.z());
       pose->suns.push_back(std::move(beam));
     }
   }
   const double turn = s.solve_heading - heading_of(vehicle);
   pose->turn = Eigen::AngleAxisd(turn, Vec3::UnitZ()).toRotationMatrix();
   pose->position = vehicle.position;
-  pose->moved = (vehicle.position - s.solve_position).head<2>().norm() > 1e-12 || std::abs(turn) > 1e-12;
-  if (!s.uniform)
-    for (int i : pose->veil_lamps) pose->lamp_tau.push_back(lamp_tau_grid(s, pose->lamps[std::size_t(i)].pos));
+  pose->moved =
+      (vehicle.position - s.solve_position).head<2>().norm() > 1e-12 || std::abs(turn) > 1e-12;
+  if (!s.uniform) {
+    pose->own_tau.reserve(pose->veil_lamps.size());  // no reallocation: lamp_tau points into it
+    for (std::size_t li = 0; li < pose->veil_lamps.size(); ++li) {
+      const Lamp& lamp = pose->lamps[std::size_t(pose->veil_lamps[li])];
+      if (lamp.vehicle) {
+        pose->own_tau.push_back(lamp_tau_grid(s, lamp.pos, false));
+        pose->lamp_tau.push_back(&pose->own_tau.back());
+      } else {
+        pose->lamp_tau.push_back(&s.world_tau[veil_light[li]]);
+      }
+    }
+  }
   pose->seabed = s.seabed_fixed;
   if (!s.seabed_vehicle.empty()) {
     const Grid& g = s.grid;
@@ -613,11 +719,21 @@ LightField LightField::moved(const scene::VehicleDesc& vehicle) const {
   return LightField(shared_, std::move(pose));
 }
 
-const scene::VehicleDesc& LightField::vehicle() const { return pose_->vehicle; }
-int LightField::bands() const { return shared_->nb; }
-int LightField::band_stride() const { return shared_->stride; }
-const scene::SceneDesc& LightField::scene() const { return shared_->scene; }
-bool LightField::uniform_water() const { return shared_->uniform; }
+const scene::VehicleDesc& LightField::vehicle() const {
+  return pose_->vehicle;
+}
+int LightField::bands() const {
+  return shared_->nb;
+}
+int LightField::band_stride() const {
+  return shared_->stride;
+}
+const scene::SceneDesc& LightField::scene() const {
+  return shared_->scene;
+}
+bool LightField::uniform_water() const {
+  return shared_->uniform;
+}
 
 double LightField::extinction(int band, const Eigen::Vector3d& p) const {
   const Shared& s = *shared_;
@@ -669,8 +785,8 @@ RayStop LightField::trace(const Eigen::Vector3d& p, const Eigen::Vector3d& d) co
   return stop;
 }
 
-void LightField::transmittance(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
-                              std::span<float> unscaled) const {
+void LightField::transmittance(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
+                               std::span<float> out, std::span<float> unscaled) const {
   const Shared& s = *shared_;
   transmit(s, p, d, t, out.data());
   if (unscaled.empty()) return;
@@ -699,45 +815,48 @@ namespace {
 // value at t). g_end receives the source at t. With Track, records the optical
 // depth (from tau0) at every segment's end.
 template <bool Source, bool Track>
-void march_sources(const LightField::Shared& sh, const float* src, const Vec3& p, const Vec3& d, double t,
-                   const float* y, float* out, float* trans, float* g_end, TauTrack* track) {
+void march_sources(const LightField::Shared& sh, const float* src, const Vec3& p, const Vec3& d,
+                   double t, const float* y, float* out, float* trans, float* g_end,
+                   TauTrack* track) {
   const int s = sh.stride, nc = sh.ncoef;
   float g[kMaxStride], tau[kMaxStride];
   for (int k = 0; k < s; ++k) {
     g[k] = 0.0f;
     tau[k] = 0.0f;
   }
-  march(sh.grid, sh.bounds.periodic_x, sh.bounds.periodic_y, p, d, t, [&](std::size_t v, double len) {
-    const float* kt = sh.kt_at(v);
-    const auto l = static_cast<float>(len);
-    if constexpr (Source) {
-      const float* sv = src + v * std::size_t(nc) * std::size_t(s);
-      for (int k = 0; k < s; ++k) g[k] = 0.0f;
-      for (int c = 0; c < nc; ++c) {
-        const float yc = y[c];
-        const float* row = sv + std::size_t(c) * s;
-        for (int k = 0; k < s; ++k) g[k] += yc * row[k];
-      }
-    }
-    for (int k = 0; k < s; ++k) {
-      const float x = kt[k] * l;
-      const float e = fast_exp(-x);
-      if constexpr (Source) {
-        // The segment's own emission, G l (1 - e^{-K l}) / (K l), attenuated by what lies before it.
-        out[k] += trans[k] * std::max(0.0f, g[k]) * l * one_minus_exp_over(x, e);
-      }
-      trans[k] *= e;
-      if constexpr (Track) tau[k] += x;
-    }
-    bool alive = false;
-    for (int k = 0; k < s && !alive; ++k) alive = trans[k] > 1e-22f;
-    if constexpr (Track) {
-      const double t_end = track->t.empty() ? len : track->t.back() + len;
-      track->t.push_back(t_end);
-      track->tau.insert(track->tau.end(), tau, tau + s);
-    }
-    return alive;
-  });
+  march(sh.grid, sh.bounds.periodic_x, sh.bounds.periodic_y, p, d, t,
+        [&](std::size_t v, double len) {
+          const float* kt = sh.kt_at(v);
+          const auto l = static_cast<float>(len);
+          if constexpr (Source) {
+            const float* sv = src + v * std::size_t(nc) * std::size_t(s);
+            for (int k = 0; k < s; ++k) g[k] = 0.0f;
+            for (int c = 0; c < nc; ++c) {
+              const float yc = y[c];
+              const float* row = sv + std::size_t(c) * s;
+              for (int k = 0; k < s; ++k) g[k] += yc * row[k];
+            }
+          }
+          for (int k = 0; k < s; ++k) {
+            const float x = kt[k] * l;
+            const float e = fast_exp(-x);
+            if constexpr (Source) {
+              // The segment's own emission, G l (1 - e^{-K l}) / (K l), attenuated by what lies
+              // before it.
+              out[k] += trans[k] * std::max(0.0f, g[k]) * l * one_minus_exp_over(x, e);
+            }
+            trans[k] *= e;
+            if constexpr (Track) tau[k] += x;
+          }
+          bool alive = false;
+          for (int k = 0; k < s && !alive; ++k) alive = trans[k] > 1e-22f;
+          if constexpr (Track) {
+            const double t_end = track->t.empty() ? len : track->t.back() + len;
+            track->t.push_back(t_end);
+            track->tau.insert(track->tau.end(), tau, tau + s);
+          }
+          return alive;
+        });
   if (g_end)
     for (int k = 0; k < s; ++k) g_end[k] = Source ? std::max(0.0f, g[k]) : 0.0f;
 }
@@ -756,12 +875,16 @@ namespace {
 struct VeilIntegrator {
   const LightField::Shared& sh;
   const LightField::Pose& pose;
+  const float* phase;  // sh.phase (what a camera sees) or sh.phase_truncated (irradiances)
+  int only = -1;       // >= 0: just this veil lamp
 
   template <bool Uniform>
-  void add(const Vec3& p, const Vec3& d, double t_end, const TauTrack* track, float* out, float* rate) const {
+  void add(const Vec3& p, const Vec3& d, double t_end, const TauTrack* track, float* out,
+           float* rate) const {
     const auto& gl = gauss_nodes();
     thread_local std::vector<double> cuts, pieces;
     for (std::size_t li = 0; li < pose.veil_lamps.size(); ++li) {
+      if (only >= 0 && li != std::size_t(only)) continue;
       const Lamp& lamp = pose.lamps[std::size_t(pose.veil_lamps[li])];
       const Vec3 delta = p - lamp.pos;
       const double t0 = -delta.dot(d);
@@ -769,7 +892,8 @@ struct VeilIntegrator {
       cuts.clear();
       cuts.push_back(0.0);
       if (lamp.spot) {
-        const double al = delta.dot(lamp.axis), be = d.dot(lamp.axis), ga = delta.dot(d), de = delta.squaredNorm();
+        const double al = delta.dot(lamp.axis), be = d.dot(lamp.axis), ga = delta.dot(d),
+                     de = delta.squaredNorm();
         for (double cc : {lamp.cos_inner, lamp.cos_outer}) {
           const double c2 = cc * cc;
           roots_in(be * be - c2, 2.0 * (al * be - c2 * ga), al * al - c2 * de, t_end, cuts);
@@ -786,8 +910,10 @@ struct VeilIntegrator {
         const int m = std::clamp(static_cast<int>(std::ceil((pb - pa) / kMaxPhi)), 1, 16);
         for (int i = 0; i < m; ++i) {
           const double ta = i == 0 ? cuts[c] : t0 + h * std::tan(pa + (pb - pa) * i / m);
-          const double tb = i == m - 1 ? cuts[c + 1] : t0 + h * std::tan(pa + (pb - pa) * (i + 1) / m);
-          const int n = std::clamp(static_cast<int>(std::ceil(sh.kt_max * (tb - ta) / kMaxTau)), 1, 16);
+          const double tb =
+              i == m - 1 ? cuts[c + 1] : t0 + h * std::tan(pa + (pb - pa) * (i + 1) / m);
+          const int n =
+              std::clamp(static_cast<int>(std::ceil(sh.kt_max * (tb - ta) / kMaxTau)), 1, 16);
           for (int j = 0; j < n; ++j) pieces.push_back(ta + (tb - ta) * j / n);
         }
       }
@@ -808,7 +934,8 @@ struct VeilIntegrator {
           if (f <= 0.0) continue;
           // ds / r^2 = dphi / h.
           const double w = gl[2 * i + 1] * half / h * f;
-          point<Uniform>(li, lamp, p + ts * d, ts, r, -sn, static_cast<float>(w), track, cursor, out);
+          point<Uniform>(li, lamp, p + ts * d, ts, r, -sn, static_cast<float>(w), track, cursor,
+                         out);
         }
       }
       if (rate) {
@@ -818,8 +945,8 @@ struct VeilIntegrator {
         const double f = lamp.falloff((x - lamp.pos).dot(lamp.axis) / r);
         if (f > 0.0) {
           std::size_t end_cursor = 0;
-          point<Uniform>(li, lamp, x, t_end, r, -(t_end - t0) / r, static_cast<float>(f / (r * r)), track, end_cursor,
-                         rate);
+          point<Uniform>(li, lamp, x, t_end, r, -(t_end - t0) / r, static_cast<float>(f / (r * r)),
+                         track, end_cursor, rate);
         }
       }
     }
@@ -827,15 +954,16 @@ struct VeilIntegrator {
 
   // Adds w I b p(mu) T'(camera) T'(lamp) at one point of the ray.
   template <bool Uniform>
-  void point(std::size_t li, const Lamp& lamp, const Vec3& x, double ts, double r, double mu, float w,
-             const TauTrack* track, std::size_t& cursor, float* out) const {
+  void point(std::size_t li, const Lamp& lamp, const Vec3& x, double ts, double r, double mu,
+             float w, const TauTrack* track, std::size_t& cursor, float* out) const {
     const int s = sh.stride;
-    const double u = std::sqrt(std::sqrt(std::clamp(0.5 * (1.0 - mu), 0.0, 1.0))) * (kPhaseEntries - 1);
+    const double u =
+        std::sqrt(std::sqrt(std::clamp(0.5 * (1.0 - mu), 0.0, 1.0))) * (kPhaseEntries - 1);
     const int i0 = std::min(static_cast<int>(u), kPhaseEntries - 2);
     const auto fu = static_cast<float>(u - i0);
     const float* intensity = lamp.intensity.data();
     if constexpr (Uniform) {
-      const float* p0 = sh.phase.data() + std::size_t(i0) * s;
+      const float* p0 = phase + std::size_t(i0) * s;
       const float* p1 = p0 + s;
       float t[kMaxStride];
       attenuate(sh, ts + r, t);
@@ -846,16 +974,16 @@ struct VeilIntegrator {
     } else {
       const auto cell = sh.grid.locate(x);
       const std::size_t v = sh.grid.index(cell[0], cell[1], cell[2]);
-      const float* p0 = sh.phase.data() + (std::size_t(sh.voxel_kind[v]) * kPhaseEntries + i0) * s;
+      const float* p0 = phase + (std::size_t(sh.voxel_kind[v]) * kPhaseEntries + i0) * s;
       const float* p1 = p0 + s;
       const float* b = sh.sigma_s.data() + v * s;
       float tau_cam[kMaxStride], tau_lamp[kMaxStride];
       track->at(ts, cursor, tau_cam);
-      pose.lamp_tau[li].lookup(x, tau_lamp);
+      pose.lamp_tau[li]->lookup(x, tau_lamp);
       for (int k = 0; k < s; ++k) {
         float ph = p0[k] + fu * (p1[k] - p0[k]);
         if (sh.mineral_kind >= 0) {
-          const float* m0 = sh.phase.data() + (std::size_t(sh.mineral_kind) * kPhaseEntries + i0) * s;
+          const float* m0 = phase + (std::size_t(sh.mineral_kind) * kPhaseEntries + i0) * s;
           const float pm = m0[k] + fu * (m0[k + s] - m0[k]);
           const float share = sh.mineral[v * s + k];
           ph = (1.0f - share) * ph + share * pm;
@@ -884,8 +1012,9 @@ namespace {
 // the vehicle lamps' higher orders moved with the vehicle) to out and rate;
 // leaves the transmittance to t in trans_end and, in varying water, the
 // optical depth along the ray in track.
-void add_stored(const LightField::Shared& sh, const LightField::Pose& pose, const Vec3& p, const Vec3& d, double t,
-                float* out, float* rate, float* trans_end, TauTrack& track) {
+void add_stored(const LightField::Shared& sh, const LightField::Pose& pose, const Vec3& p,
+                const Vec3& d, double t, float* out, float* rate, float* trans_end,
+                TauTrack& track) {
   const int s = sh.stride;
   float trans[kMaxStride], g_end[kMaxStride];
   float y[kMaxCoef];
@@ -895,12 +1024,15 @@ void add_stored(const LightField::Shared& sh, const LightField::Pose& pose, cons
   // optical depth the veil needs).
   const bool fixed = !sh.fixed.empty();
   if (sh.uniform) {
-    if (fixed) march_sources<true, false>(sh, sh.fixed.data(), p, d, t, y, out, trans, g_end, nullptr);
+    if (fixed)
+      march_sources<true, false>(sh, sh.fixed.data(), p, d, t, y, out, trans, g_end, nullptr);
     attenuate(sh, t, trans);
   } else {
     track.clear(s);
-    if (fixed) march_sources<true, true>(sh, sh.fixed.data(), p, d, t, y, out, trans, g_end, &track);
-    else march_sources<false, true>(sh, nullptr, p, d, t, y, out, trans, g_end, &track);
+    if (fixed)
+      march_sources<true, true>(sh, sh.fixed.data(), p, d, t, y, out, trans, g_end, &track);
+    else
+      march_sources<false, true>(sh, nullptr, p, d, t, y, out, trans, g_end, &track);
   }
   if (rate && fixed)
     for (int k = 0; k < s; ++k) rate[k] += trans[k] * g_end[k];
@@ -915,8 +1047,10 @@ void add_stored(const LightField::Shared& sh, const LightField::Pose& pose, cons
   }
   // Periodic sides: back into the box; open sides: the part inside it.
   const Vec3 lo = sh.grid.origin, ext = sh.grid.extent();
-  if (sh.bounds.periodic_x) q.x() = lo.x() + std::fmod(std::fmod(q.x() - lo.x(), ext.x()) + ext.x(), ext.x());
-  if (sh.bounds.periodic_y) q.y() = lo.y() + std::fmod(std::fmod(q.y() - lo.y(), ext.y()) + ext.y(), ext.y());
+  if (sh.bounds.periodic_x)
+    q.x() = lo.x() + std::fmod(std::fmod(q.x() - lo.x(), ext.x()) + ext.x(), ext.x());
+  if (sh.bounds.periodic_y)
+    q.y() = lo.y() + std::fmod(std::fmod(q.y() - lo.y(), ext.y()) + ext.y(), ext.y());
   double t0 = 0.0, t1 = t;
   if (!clip_to_box(sh.grid, sh.bounds, q, dq, t, t0, t1)) return;
   float tv[kMaxStride], gv[kMaxStride];
@@ -933,21 +1067,27 @@ void add_stored(const LightField::Shared& sh, const LightField::Pose& pose, cons
     track.at(t0, cursor, tv);
     for (int k = 0; k < s; ++k) tv[k] = fast_exp(-tv[k]);
   }
-  march_sources<true, false>(sh, sh.vehicle.data(), q + t0 * dq, dq, t1 - t0, yv, out, tv, gv, nullptr);
+  march_sources<true, false>(sh, sh.vehicle.data(), q + t0 * dq, dq, t1 - t0, yv, out, tv, gv,
+                             nullptr);
   if (rate && t1 >= t - 1e-9)
     for (int k = 0; k < s; ++k) rate[k] += tv[k] * gv[k];
 }
 
-void add_veil(const LightField::Shared& sh, const LightField::Pose& pose, const Vec3& p, const Vec3& d, double t,
-              float* out, float* rate, const TauTrack& track) {
+void add_veil(const LightField::Shared& sh, const LightField::Pose& pose, const Vec3& p,
+              const Vec3& d, double t, float* out, float* rate, const TauTrack& track,
+              bool truncated = false, int only = -1) {
   if (pose.veil_lamps.empty()) return;
-  const VeilIntegrator veil{sh, pose};
-  if (sh.uniform) veil.add<true>(p, d, t, nullptr, out, rate);
-  else veil.add<false>(p, d, t, &track, out, rate);
+  const VeilIntegrator veil{sh, pose, truncated ? sh.phase_truncated.data() : sh.phase.data(),
+                            only};
+  if (sh.uniform)
+    veil.add<true>(p, d, t, nullptr, out, rate);
+  else
+    veil.add<false>(p, d, t, &track, out, rate);
 }
 
 // The optical depth along the ray, for the veil in varying water.
-void track_ray(const LightField::Shared& sh, const Vec3& p, const Vec3& d, double t, TauTrack& track) {
+void track_ray(const LightField::Shared& sh, const Vec3& p, const Vec3& d, double t,
+               TauTrack& track) {
   track.clear(sh.stride);
   if (sh.uniform) return;
   float trans[kMaxStride];
@@ -959,8 +1099,8 @@ thread_local TauTrack ray_track;
 
 }  // namespace
 
-void LightField::in_scattered(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
-                              std::span<float> rate) const {
+void LightField::in_scattered(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
+                              std::span<float> out, std::span<float> rate) const {
   std::fill(out.begin(), out.end(), 0.0f);
   std::fill(rate.begin(), rate.end(), 0.0f);
   float* r = rate.empty() ? nullptr : rate.data();
@@ -968,13 +1108,14 @@ void LightField::in_scattered(const Eigen::Vector3d& p, const Eigen::Vector3d& d
   add_veil(*shared_, *pose_, p, d, t, out.data(), r, ray_track);
 }
 
-void LightField::add_stored_light(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
-                                  std::span<float> rate) const {
-  add_stored(*shared_, *pose_, p, d, t, out.data(), rate.empty() ? nullptr : rate.data(), nullptr, ray_track);
+void LightField::add_stored_light(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
+                                  std::span<float> out, std::span<float> rate) const {
+  add_stored(*shared_, *pose_, p, d, t, out.data(), rate.empty() ? nullptr : rate.data(), nullptr,
+             ray_track);
 }
 
-void LightField::add_vehicle_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
-                                  std::span<float> rate) const {
+void LightField::add_lamp_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
+                               std::span<float> out, std::span<float> rate) const {
   if (pose_->veil_lamps.empty()) return;
   track_ray(*shared_, p, d, t, ray_track);
   add_veil(*shared_, *pose_, p, d, t, out.data(), rate.empty() ? nullptr : rate.data(), ray_track);
@@ -999,7 +1140,8 @@ void each_beam(const LightField::Shared& s, const LightField::Pose& pose, const 
       const double fall = lamp.falloff(d.dot(lamp.axis)) / (r * r);
       if (fall <= 0.0) continue;
       if (off.isZero()) {
-        if (!s.objects.empty() && !s.clearance.clear(p, -d) && s.objects.intersect(lamp.pos, d, 1e-9, r).has_value())
+        if (!s.objects.empty() && !s.clearance.clear(p, -d) &&
+            s.objects.intersect(lamp.pos, d, 1e-9, r).has_value())
           continue;
         transmit(s, lamp.pos, d, r, t);
       } else {
@@ -1022,8 +1164,8 @@ void each_beam(const LightField::Shared& s, const LightField::Pose& pose, const 
 }
 
 // Radiance leaving a Lambertian surface point q with normal n.
-void lambertian(const LightField::Shared& s, const LightField::Pose& pose, const Vec3& q, const Vec3& n,
-                const float* albedo, float* out) {
+void lambertian(const LightField::Shared& s, const LightField::Pose& pose, const Vec3& q,
+                const Vec3& n, const float* albedo, float* out) {
   float e[kMaxStride], diffuse[kMaxStride];
   const int st = s.stride;
   for (int k = 0; k < st; ++k) e[k] = diffuse[k] = 0.0f;
@@ -1035,7 +1177,8 @@ void lambertian(const LightField::Shared& s, const LightField::Pose& pose, const
   // away from the zenith sees its share (1 + n_z) / 2 of it.
   column_lookup(s, pose.seabed, q, diffuse);
   const auto sky = static_cast<float>(0.5 * (1.0 + n.z()));
-  for (int k = 0; k < st; ++k) out[k] = albedo[k] * static_cast<float>(1.0 / kPi) * (e[k] + sky * diffuse[k]);
+  for (int k = 0; k < st; ++k)
+    out[k] = albedo[k] * static_cast<float>(1.0 / kPi) * (e[k] + sky * diffuse[k]);
 }
 
 }  // namespace
@@ -1051,11 +1194,13 @@ void LightField::direct_beams(const Eigen::Vector3d& p, std::vector<Beam>& out) 
   out.resize(n);
 }
 
-void LightField::end_radiance(const RayStop& stop, const Eigen::Vector3d& d, std::span<float> out) const {
-  end_radiance_at(stop, d, 0, out);
+void LightField::end_radiance(const RayStop& stop, const Eigen::Vector3d& d,
+                              std::span<float> out) const {
+  end_radiance_at(stop, d, 0, true, out);
 }
 
-void LightField::end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, int depth, std::span<float> out) const {
+void LightField::end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, int depth,
+                                 bool with_veil, std::span<float> out) const {
   const Shared& s = *shared_;
   const scene::SceneDesc& sc = s.scene;
   for (int k = 0; k < s.stride; ++k) out[k] = 0.0f;
@@ -1097,7 +1242,8 @@ void LightField::end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, 
         Vec3 q = stop.point;
         q.z() = std::min(q.z(), s.grid.origin.z() + s.grid.extent().z() - 1e-9 * s.grid.voxel.z());
         float up[kMaxStride];
-        radiance_into(q, mirror, depth + 1, std::span<float>(up, std::size_t(s.stride)), nullptr);
+        radiance_into(q, mirror, depth + 1, with_veil, std::span<float>(up, std::size_t(s.stride)),
+                      nullptr);
         for (int k = 0; k < s.stride; ++k) out[k] += r * up[k];
       }
       return;
@@ -1105,8 +1251,28 @@ void LightField::end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, 
   }
 }
 
-void LightField::radiance_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int depth, std::span<float> out,
-                               RayStop* stop_out) const {
+void LightField::veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int lamp,
+                           int depth, float* out) const {
+  const Shared& s = *shared_;
+  const RayStop stop = trace(p, from);
+  TauTrack& track = ray_track;
+  track_ray(s, p, from, stop.t, track);
+  add_veil(s, *pose_, p, from, stop.t, out, nullptr, track, true, lamp);
+  // What the water surface reflects down along -from came up along its mirror.
+  if (stop.end != RayEnd::top || !s.bounds.water_surface || depth >= 3) return;
+  const auto r = static_cast<float>(fresnel_reflectance(from.z(), s.bounds.water_index, 1.0));
+  Vec3 mirror = from;
+  mirror.z() = -mirror.z();
+  Vec3 q = stop.point;
+  q.z() = std::min(q.z(), s.grid.origin.z() + s.grid.extent().z() - 1e-9 * s.grid.voxel.z());
+  float up[kMaxStride] = {}, t[kMaxStride];
+  veil_into(q, mirror, lamp, depth + 1, up);
+  transmit(s, p, from, stop.t, t);
+  for (int k = 0; k < s.stride; ++k) out[k] += r * t[k] * up[k];
+}
+
+void LightField::radiance_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int depth,
+                               bool with_veil, std::span<float> out, RayStop* stop_out) const {
   const Shared& s = *shared_;
   RayStop stop = trace(p, from);
   if (stop_out) *stop_out = stop;
@@ -1114,42 +1280,83 @@ void LightField::radiance_into(const Eigen::Vector3d& p, const Eigen::Vector3d& 
   for (int k = 0; k < s.stride; ++k) out[k] = 0.0f;
   TauTrack& track = ray_track;
   add_stored(s, *pose_, p, from, stop.t, out.data(), nullptr, trans, track);
-  add_veil(s, *pose_, p, from, stop.t, out.data(), nullptr, track);
-  end_radiance_at(stop, from, depth, std::span<float>(end, std::size_t(s.stride)));
+  if (with_veil) add_veil(s, *pose_, p, from, stop.t, out.data(), nullptr, track);
+  end_radiance_at(stop, from, depth, with_veil, std::span<float>(end, std::size_t(s.stride)));
   for (int k = 0; k < s.stride; ++k) out[k] += trans[k] * end[k];
 }
 
-std::vector<double> LightField::radiance(const Eigen::Vector3d& p, const Eigen::Vector3d& from, SurfaceHit* hit) const {
+std::vector<double> LightField::radiance(const Eigen::Vector3d& p, const Eigen::Vector3d& from,
+                                         SurfaceHit* hit) const {
   float l[kMaxStride];
   RayStop stop;
-  radiance_into(p, from.normalized(), 0, std::span<float>(l, std::size_t(shared_->stride)), &stop);
+  radiance_into(p, from.normalized(), 0, true, std::span<float>(l, std::size_t(shared_->stride)),
+                &stop);
   if (hit) *hit = {stop.surface() ? stop.t : std::numeric_limits<double>::infinity(), stop.object};
   return std::vector<double>(l, l + bands());
 }
 
-ProbeResult LightField::probe(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& directions,
-                              int polar) const {
+ProbeResult LightField::probe(const Eigen::Vector3d& p,
+                              const std::vector<Eigen::Vector3d>& directions, int polar) const {
   const int nb = bands();
   ProbeResult r;
   r.point = p;
   for (auto* v : {&r.e_down, &r.e_up, &r.e_scalar, &r.direct_down, &r.direct_up, &r.direct_scalar})
     v->assign(static_cast<std::size_t>(nb), 0.0);
   const Quadrature q = product_set(polar, 2 * polar);
-  for (const auto& o : q.ordinates) {
-    // o.omega is where the light comes from; it travels along -o.omega.
-    const auto l = radiance(p, o.omega);
+  float l[kMaxStride];
+  auto add = [&](const Vec3& omega, double weight) {
     for (int k = 0; k < nb; ++k) {
-      r.e_scalar[k] += o.weight * l[k];
-      if (o.omega.z() > 0.0) r.e_down[k] += o.weight * o.omega.z() * l[k];
-      else r.e_up[k] -= o.weight * o.omega.z() * l[k];
+      const double lk = l[k];
+      r.e_scalar[k] += weight * lk;
+      if (omega.z() > 0.0)
+        r.e_down[k] += weight * omega.z() * lk;
+      else
+        r.e_up[k] -= weight * omega.z() * lk;
+    }
+  };
+  // o.omega is where the light comes from; it travels along -o.omega. First
+  // the stored sources and the surfaces.
+  for (const auto& o : q.ordinates) {
+    radiance_into(p, o.omega, 0, false, std::span<float>(l, std::size_t(shared_->stride)), nullptr);
+    add(o.omega, o.weight);
+  }
+  // Then each veiled lamp's first scattering, on a set whose pole points at
+  // the lamp, Gauss-Legendre in the angle theta from it: the radiance grows as
+  // 1 / theta toward a point lamp, which the solid angle's sin theta cancels.
+  // (A set fixed to the zenith, Gauss in cos theta, misses 4 % of E_0 at
+  // 1.6 m from a lamp with 16 polar angles.) With the truncated phase
+  // functions, as the solve scattered: the direct beams carry the cut peak.
+  if (!pose_->veil_lamps.empty()) {
+    const int n_theta = 2 * polar, n_phi = 2 * polar;
+    std::vector<double> x, w;
+    optics::gauss_legendre(n_theta, x, w);
+    for (std::size_t li = 0; li < pose_->veil_lamps.size(); ++li) {
+      const Vec3 to = pose_->lamps[std::size_t(pose_->veil_lamps[li])].pos - p;
+      if (to.norm() < 1e-9) continue;
+      const Eigen::Matrix3d turn =
+          Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), to.normalized()).toRotationMatrix();
+      for (int i = 0; i < n_theta; ++i) {
+        const double theta = 0.5 * kPi * (x[std::size_t(i)] + 1.0);
+        const double weight = 0.5 * kPi * w[std::size_t(i)] * std::sin(theta) * 2.0 * kPi / n_phi;
+        for (int j = 0; j < n_phi; ++j) {
+          const double phi = 2.0 * kPi * (j + 0.5) / n_phi;
+          const Vec3 omega = turn * Vec3(std::sin(theta) * std::cos(phi),
+                                         std::sin(theta) * std::sin(phi), std::cos(theta));
+          for (int k = 0; k < shared_->stride; ++k) l[k] = 0.0f;
+          veil_into(p, omega, static_cast<int>(li), 0, l);
+          add(omega, weight);
+        }
+      }
     }
   }
   each_beam(*shared_, *pose_, p, [&](const Vec3& d, const float* e) {
     for (int k = 0; k < nb; ++k) {
       const double ek = e[k];
       r.direct_scalar[k] += ek;
-      if (d.z() < 0.0) r.direct_down[k] -= ek * d.z();
-      else r.direct_up[k] += ek * d.z();
+      if (d.z() < 0.0)
+        r.direct_down[k] -= ek * d.z();
+      else
+        r.direct_up[k] += ek * d.z();
     }
   });
   for (int k = 0; k < nb; ++k) {

@@ -10,7 +10,11 @@
 //   phase function (the backscatter veil), and their higher orders taken from
 //   the solve moved with the vehicle: shifted horizontally and turned with its
 //   heading. That reuse assumes laterally uniform water and a flat seabed at
-//   the solved altitude; pitch, roll and altitude changes are not moved.
+//   the solved altitude; pitch, roll and altitude changes are not moved;
+// - in a volume with world_split, the world lamps' first scattering the same
+//   way (they stay put), which no SH order carries in forward-peaked water.
+//   Irradiances (probe) integrate that veil with the phase functions truncated
+//   as the solve scattered: its cut peak travels with the direct beams.
 
 #include <Eigen/Core>
 #include <memory>
@@ -78,23 +82,25 @@ class LightField {
   // from p), per band: in-scattered light along the ray plus the surface it
   // ends on, lit by the direct beams at the hit point and the diffuse
   // irradiance of the solve. `hit`, if given, receives that surface.
-  std::vector<double> radiance(const Eigen::Vector3d& p, const Eigen::Vector3d& from, SurfaceHit* hit = nullptr) const;
+  std::vector<double> radiance(const Eigen::Vector3d& p, const Eigen::Vector3d& from,
+                               SurfaceHit* hit = nullptr) const;
   // Irradiances at p, integrating the diffuse radiance over a product set of
   // polar x 2 polar directions.
-  ProbeResult probe(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& directions, int polar = 16) const;
+  ProbeResult probe(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& directions,
+                    int polar = 16) const;
 
   // The pieces of radiance(), for the renderer. Spans hold band_stride() floats.
   // radiance = in_scattered + transmittance * end_radiance.
   RayStop trace(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const;
   // exp(-integral of K' ds) from p to p + t d, per band; `unscaled`, if not
   // empty, receives exp(-integral of c ds) (c = a + b: no peak cut out).
-  void transmittance(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
-                     std::span<float> unscaled = {}) const;
+  void transmittance(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
+                     std::span<float> out, std::span<float> unscaled = {}) const;
   // Light scattered toward p into the ray p + s d, 0 <= s <= t, attenuated on
   // the way to p (W m^-2 sr^-1). `rate`, if not empty, receives its derivative
   // with respect to t at t (what a slightly longer ray would add per metre).
-  void in_scattered(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
-                    std::span<float> rate = {}) const;
+  void in_scattered(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
+                    std::span<float> out, std::span<float> rate = {}) const;
   // Radiance leaving the ray's end back along -d, not attenuated: a lit
   // surface, or at the top the sky and what the water surface reflects.
   void end_radiance(const RayStop& stop, const Eigen::Vector3d& d, std::span<float> out) const;
@@ -108,12 +114,12 @@ class LightField {
 
   // The two parts of in_scattered, each added to out (and rate): the light of
   // the stored sources (the lights that stay put and the vehicle lamps'
-  // higher orders), and the vehicle lamps' first scattering for this pose (0
-  // unless the volume is split).
-  void add_stored_light(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
-                        std::span<float> rate = {}) const;
-  void add_vehicle_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t, std::span<float> out,
-                        std::span<float> rate = {}) const;
+  // higher orders), and the veiled lamps' first scattering for this pose (the
+  // vehicle lamps in a split volume, the world lamps with world_split).
+  void add_stored_light(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
+                        std::span<float> out, std::span<float> rate = {}) const;
+  void add_lamp_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
+                     std::span<float> out, std::span<float> rate = {}) const;
 
   struct Shared;
   struct Pose;
@@ -121,9 +127,16 @@ class LightField {
  private:
   LightField(std::shared_ptr<const Shared> shared, std::shared_ptr<const Pose> pose)
       : shared_(std::move(shared)), pose_(std::move(pose)) {}
-  void radiance_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int depth, std::span<float> out,
-                     RayStop* stop) const;
-  void end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, int depth, std::span<float> out) const;
+  // with_veil false: without the veiled lamps' first scattering (probe()
+  // integrates it apart).
+  void radiance_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int depth,
+                     bool with_veil, std::span<float> out, RayStop* stop) const;
+  void end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, int depth, bool with_veil,
+                       std::span<float> out) const;
+  // Adds veil lamp `lamp`'s first scattering arriving at p from `from`, with
+  // the truncated phase functions, and what the water surface reflects of it.
+  void veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int lamp, int depth,
+                 float* out) const;
 
   std::shared_ptr<const Shared> shared_;
   std::shared_ptr<const Pose> pose_;

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "murk/core/scene/geometry.h"
@@ -41,10 +42,10 @@ SolverSettings resolve_settings(const scene::SceneDesc& scene) {
       n_long = 16, s.sn_order = 4, s.sh_order = 3, s.tolerance = 1e-3, s.max_orders = 500;
       break;
     case scene::Quality::standard:
-      n_long = 24, s.sn_order = 8, s.sh_order = 5, s.tolerance = 1e-4, s.max_orders = 1000;
+      n_long = 24, s.sn_order = 8, s.sh_order = 1, s.tolerance = 1e-4, s.max_orders = 1000;
       break;
     case scene::Quality::high:
-      n_long = 48, s.sn_order = 8, s.sh_order = 3, s.tolerance = 1e-5, s.max_orders = 2000;
+      n_long = 64, s.sn_order = 8, s.sh_order = 1, s.tolerance = 1e-5, s.max_orders = 2000;
       break;
   }
   const Eigen::Vector3d size = scene.domain.size();
@@ -74,16 +75,19 @@ std::string SolveReport::text() const {
      << settings.sh_order << ", tolerance " << settings.tolerance << ", delta-M "
      << (settings.delta_m ? "on" : "off") << '\n';
   os << "decisions:\n";
-  for (const auto& d : decisions) os << "  - " << d.what << ": " << d.reason << " (" << d.effect << ")\n";
-  os << "  band     method               sweeps  residual   emitted W   absorbed   surfaces    escaped    balance\n";
+  for (const auto& d : decisions)
+    os << "  - " << d.what << ": " << d.reason << " (" << d.effect << ")\n";
+  os << "  band     method               sweeps  residual   emitted W   absorbed   surfaces    "
+        "escaped    balance\n";
   for (const auto& b : bands) {
     char line[256];
     if (b.skipped) {
       std::snprintf(line, sizeof line, "  %5.1f  skipped\n", b.nm);
     } else {
-      std::snprintf(line, sizeof line, "  %5.1f  %-19s %6d  %9.2e  %10.4g %10.4g %10.4g %10.4g  %9.1e\n", b.nm,
-                    b.method.c_str(), b.sweeps, b.residuals.empty() ? 0.0 : b.residuals.back(), b.emitted,
-                    b.absorbed_water, b.absorbed_surfaces, b.escaped, b.balance_error());
+      std::snprintf(line, sizeof line,
+                    "  %5.1f  %-19s %6d  %9.2e  %10.4g %10.4g %10.4g %10.4g  %9.1e\n", b.nm,
+                    b.method.c_str(), b.sweeps, b.residuals.empty() ? 0.0 : b.residuals.back(),
+                    b.emitted, b.absorbed_water, b.absorbed_surfaces, b.escaped, b.balance_error());
     }
     os << line;
   }
@@ -100,9 +104,10 @@ std::string SolveReport::text() const {
     sweep_time += b.sweep_seconds;
     band_time += b.seconds;
   }
-  os << "time " << fmt(seconds) << " s: media " << fmt(media_seconds) << " s, direct light " << fmt(direct_seconds)
-     << " s, bands " << fmt(band_time) << " s of thread time (sweeps " << fmt(sweep_time) << " s, "
-     << fmt(sweeps > 0 ? 1e3 * sweep_time / sweeps : 0.0) << " ms per sweep of one band)\n";
+  os << "time " << fmt(seconds) << " s: media " << fmt(media_seconds) << " s, direct light "
+     << fmt(direct_seconds) << " s, bands " << fmt(band_time) << " s of thread time (sweeps "
+     << fmt(sweep_time) << " s, " << fmt(sweeps > 0 ? 1e3 * sweep_time / sweeps : 0.0)
+     << " ms per sweep of one band)\n";
   os << "memory about " << fmt(double(memory_bytes) / (1 << 20)) << " MiB\n";
   return os.str();
 }
@@ -115,6 +120,9 @@ struct LightSet {
   DirectLoad direct;
   bool vehicle = false;  // the vehicle lamps
   bool sky = false;      // the sky enters at the top with this set
+  // Per light of `direct`: frames compute its first scattering along each ray
+  // (the veil), so the stored source leaves it out. Empty: none is.
+  std::vector<bool> veiled;
 };
 
 // Everything the bands share.
@@ -125,7 +133,7 @@ struct Context {
   Boundaries bounds;
   Quadrature quad;
   std::vector<BandMedium> media;
-  std::vector<LightSet> sets;  // solved one after another, each to its own source
+  std::vector<LightSet> sets;         // solved one after another, each to its own source
   std::vector<double> seabed_albedo;  // [column * bands + band]
   std::vector<bool> skip;
   bool single_scattering = false;
@@ -136,46 +144,55 @@ struct Context {
   std::atomic<int> bands_done{0};
 };
 
-// The first-order state b of one light set: direct light's first scattering,
-// the seabed's reflection of direct light, object reflections and the sky at the top.
-void first_order(const Context& ctx, const LightSet& set, int band, const SweepSetup& s, TransportState& b) {
+// Adds one light's first scattering (its direct beam's collisions, scattered
+// by the truncated phase function) to source (ncoef x voxels).
+void add_first_scattering(const Context& ctx, const LightLoad& light, int nb, int band,
+                          const SweepSetup& s, Eigen::MatrixXf& source) {
   const Grid& g = ctx.grid;
   const BandMedium& m = ctx.media[band];
-  const DirectLoad& direct = set.direct;
-  const int nb = direct.bands;
   const int order = m.sh_order;
-  b.resize(s);
-  b.set_zero();
   std::vector<double> y(static_cast<std::size_t>(s.ncoef));
   const double inv_v = 1.0 / g.volume();
-  for (const auto& light : direct.lights) {
-    for (std::size_t v = 0; v < g.count(); ++v) {
-      const double c = light.collided[v * nb + band];
-      if (c <= 0.0) continue;
-      double all = 0.0;
-      for (int k = 0; k < nb; ++k) all += light.collided[v * nb + k];
-      const Eigen::Vector3d& flow = light.flow[v];
-      const double fn = flow.norm();
-      // The beams' spread in this voxel as an HG-like cone of mean cosine gbar:
-      // a far voxel sees one direction (gbar = 1), the lamp's own voxel all of them.
-      const double gbar = all > 0.0 ? std::min(1.0, fn / all) : 0.0;
-      const Eigen::Vector3d dir = fn > 0.0 ? Eigen::Vector3d(flow / fn) : Eigen::Vector3d::UnitZ();
-      eval_sh(order, dir, y);
-      const std::size_t mv = m.at(v);
-      const double k_t = m.sigma_t[mv];
-      const double scattered = k_t > 0.0 ? m.sigma_s[mv] / k_t * c * inv_v : 0.0;
-      double gl = 1.0;
-      for (int l = 0; l <= order; ++l, gl *= gbar)
-        for (int mm = -l; mm <= l; ++mm) {
-          const int ci = sh_index(l, mm);
-          b.source(ci, static_cast<Eigen::Index>(v)) +=
-              static_cast<float>(scattered * m.chi(l, static_cast<Eigen::Index>(mv)) * gl * y[ci]);
-        }
-    }
+  for (std::size_t v = 0; v < g.count(); ++v) {
+    const double c = light.collided[v * nb + band];
+    if (c <= 0.0) continue;
+    double all = 0.0;
+    for (int k = 0; k < nb; ++k) all += light.collided[v * nb + k];
+    const Eigen::Vector3d& flow = light.flow[v];
+    const double fn = flow.norm();
+    // The beams' spread in this voxel as an HG-like cone of mean cosine gbar:
+    // a far voxel sees one direction (gbar = 1), the lamp's own voxel all of them.
+    const double gbar = all > 0.0 ? std::min(1.0, fn / all) : 0.0;
+    const Eigen::Vector3d dir = fn > 0.0 ? Eigen::Vector3d(flow / fn) : Eigen::Vector3d::UnitZ();
+    eval_sh(order, dir, y);
+    const std::size_t mv = m.at(v);
+    const double k_t = m.sigma_t[mv];
+    const double scattered = k_t > 0.0 ? m.sigma_s[mv] / k_t * c * inv_v : 0.0;
+    double gl = 1.0;
+    for (int l = 0; l <= order; ++l, gl *= gbar)
+      for (int mm = -l; mm <= l; ++mm) {
+        const int ci = sh_index(l, mm);
+        source(ci, static_cast<Eigen::Index>(v)) +=
+            static_cast<float>(scattered * m.chi(l, static_cast<Eigen::Index>(mv)) * gl * y[ci]);
+      }
   }
+}
+
+// The first-order state b of one light set: direct light's first scattering,
+// the seabed's reflection of direct light, object reflections and the sky at the top.
+void first_order(const Context& ctx, const LightSet& set, int band, const SweepSetup& s,
+                 TransportState& b) {
+  const Grid& g = ctx.grid;
+  const DirectLoad& direct = set.direct;
+  const int nb = direct.bands;
+  b.resize(s);
+  b.set_zero();
+  const double inv_v = 1.0 / g.volume();
+  for (const auto& light : direct.lights) add_first_scattering(ctx, light, nb, band, s, b.source);
   for (std::size_t v = 0; v < g.count(); ++v) {
     const double q = direct.object_reflected[v * nb + band];
-    if (q > 0.0) b.source(0, static_cast<Eigen::Index>(v)) += static_cast<float>(q * inv_v / kSqrt4Pi);
+    if (q > 0.0)
+      b.source(0, static_cast<Eigen::Index>(v)) += static_cast<float>(q * inv_v / kSqrt4Pi);
   }
   const double a_col = g.voxel.x() * g.voxel.y();
   for (std::size_t c = 0; c < b.seabed.size(); ++c)
@@ -183,7 +200,8 @@ void first_order(const Context& ctx, const LightSet& set, int band, const SweepS
   if (!set.sky) return;
   const std::size_t cols = g.columns();
   for (std::size_t d = 0; d < ctx.quad.size(); ++d) {
-    const double l = sky_radiance_in_water(*ctx.scene, ctx.bounds, band, ctx.quad.ordinates[d].omega);
+    const double l =
+        sky_radiance_in_water(*ctx.scene, ctx.bounds, band, ctx.quad.ordinates[d].omega);
     if (l > 0.0)
       for (std::size_t c = 0; c < cols; ++c) b.top_in[d * cols + c] = static_cast<float>(l);
   }
@@ -191,7 +209,8 @@ void first_order(const Context& ctx, const LightSet& set, int band, const SweepS
 
 // Flat views of a state for GMRES.
 std::size_t flat_size(const TransportState& x) {
-  return std::size_t(x.source.size()) + x.seabed.size() + x.top_in.size() + x.x_in.size() + x.y_in.size();
+  return std::size_t(x.source.size()) + x.seabed.size() + x.top_in.size() + x.x_in.size() +
+         x.y_in.size();
 }
 void flatten(const TransportState& x, Eigen::VectorXd& f) {
   f.resize(static_cast<Eigen::Index>(flat_size(x)));
@@ -204,7 +223,8 @@ void flatten(const TransportState& x, Eigen::VectorXd& f) {
 }
 void unflatten(const Eigen::VectorXd& f, TransportState& x) {
   Eigen::Index i = 0;
-  for (Eigen::Index k = 0; k < x.source.size(); ++k) x.source.data()[k] = static_cast<float>(f[i++]);
+  for (Eigen::Index k = 0; k < x.source.size(); ++k)
+    x.source.data()[k] = static_cast<float>(f[i++]);
   for (double& v : x.seabed) v = f[i++];
   for (float& v : x.top_in) v = static_cast<float>(f[i++]);
   for (float& v : x.x_in) v = static_cast<float>(f[i++]);
@@ -228,17 +248,22 @@ class BandSolver {
     // Spare cores (fewer bands than threads) share this band's ordinates, when a
     // sweep is big enough to pay for starting threads.
     const int active = std::max(1, ctx_.active_bands);
-    if (g.count() * ctx_.quad.size() > 200000) setup_.threads = std::max(1, ctx_.settings.threads / active);
+    if (g.count() * ctx_.quad.size() > 200000)
+      setup_.threads = std::max(1, ctx_.settings.threads / active);
     const BandMedium& m = ctx_.media[band_];
     rep.max_albedo = m.max_albedo();
-    const bool gmres = ctx_.settings.acceleration == Acceleration::gmres ||
-                       (ctx_.settings.acceleration == Acceleration::automatic && rep.max_albedo >= 0.8);
-    rep.method = ctx_.single_scattering ? "single scattering" : gmres ? "gmres" : "source iteration";
+    const bool gmres =
+        ctx_.settings.acceleration == Acceleration::gmres ||
+        (ctx_.settings.acceleration == Acceleration::automatic && rep.max_albedo >= 0.8);
+    rep.method = ctx_.single_scattering ? "single scattering"
+                 : gmres                ? "gmres"
+                                        : "source iteration";
     out.medium = m;
     out.seabed_albedo = albedo;
     out.seabed_direct.assign(albedo.size(), 0.0);
     out.seabed_diffuse.assign(albedo.size(), 0.0);
-    Eigen::MatrixXf all_orders = Eigen::MatrixXf::Zero(setup_.ncoef, static_cast<Eigen::Index>(g.count()));
+    Eigen::MatrixXf all_orders =
+        Eigen::MatrixXf::Zero(setup_.ncoef, static_cast<Eigen::Index>(g.count()));
     bool converged = !ctx_.single_scattering;
     for (const LightSet& set : ctx_.sets) {
       rep.converged = false;
@@ -249,13 +274,25 @@ class BandSolver {
         out.seabed_diffuse[c] += result_.seabed_in[c];
       }
       all_orders += tx_.source;
+      // The veiled lamps' first scattering is left out: frames compute it along
+      // each ray. The vehicle lamps' set leaves out its whole first order (with
+      // what objects reflect of their direct light, as before).
+      Eigen::MatrixXf& stored = tx_.source;
       if (set.vehicle) {
-        // Orders >= 2: the renderer computes the first scattering per frame.
-        const Eigen::MatrixXf beyond_first = tx_.source - b_.source;
-        out.vehicle_source.assign(beyond_first.data(), beyond_first.data() + beyond_first.size());
+        stored -= b_.source;
+      } else {
+        for (std::size_t i = 0; i < set.veiled.size(); ++i)
+          if (set.veiled[i]) {
+            first_.setZero(stored.rows(), stored.cols());
+            add_first_scattering(ctx_, set.direct.lights[i], nb, band_, setup_, first_);
+            stored -= first_;
+          }
+      }
+      if (set.vehicle) {
+        out.vehicle_source.assign(stored.data(), stored.data() + stored.size());
         out.seabed_diffuse_vehicle = result_.seabed_in;
       } else {
-        out.source.assign(tx_.source.data(), tx_.source.data() + tx_.source.size());
+        out.source.assign(stored.data(), stored.data() + stored.size());
       }
     }
     rep.converged = converged;
@@ -287,8 +324,10 @@ class BandSolver {
     x_ = b_;
     tx_.resize(setup_);
     if (!ctx_.single_scattering) {
-      if (gmres) solve_gmres(x_, rep);
-      else solve_source_iteration(x_, scale, rep);
+      if (gmres)
+        solve_gmres(x_, rep);
+      else
+        solve_source_iteration(x_, scale, rep);
     }
     // A last sweep with the converged sources gives the tallies; b + T x is the
     // stored source (the sum of all orders).
@@ -302,7 +341,8 @@ class BandSolver {
     for (const auto& light : set.direct.lights)
       for (std::size_t v = 0; v < g.count(); ++v) {
         const std::size_t mv = m.at(v);
-        if (m.sigma_t[mv] > 0.0) direct_absorbed += light.collided[v * nb + band_] * m.sigma_a[mv] / m.sigma_t[mv];
+        if (m.sigma_t[mv] > 0.0)
+          direct_absorbed += light.collided[v * nb + band_] * m.sigma_a[mv] / m.sigma_t[mv];
       }
     double seabed_direct_absorbed = 0.0;
     for (std::size_t c = 0; c < setup_.seabed_albedo.size(); ++c)
@@ -323,7 +363,8 @@ class BandSolver {
   }
 
   void check_cancel() const {
-    if (ctx_.control && ctx_.control->cancel && ctx_.control->cancel->load()) throw SolveCancelled();
+    if (ctx_.control && ctx_.control->cancel && ctx_.control->cancel->load())
+      throw SolveCancelled();
   }
 
   void report_progress(int sweeps, double residual, double remaining_sweeps, double per_sweep) {
@@ -336,8 +377,9 @@ class BandSolver {
     p.residual = residual;
     p.elapsed = seconds_since(ctx_.t0);
     const int left_bands = p.bands - ctx_.bands_done.load() - 1;
-    p.remaining = std::max(0.0, remaining_sweeps) * per_sweep + left_bands * per_sweep * (sweeps + remaining_sweeps) /
-                                                                    std::max(1, ctx_.settings.threads);
+    p.remaining =
+        std::max(0.0, remaining_sweeps) * per_sweep +
+        left_bands * per_sweep * (sweeps + remaining_sweeps) / std::max(1, ctx_.settings.threads);
     ctx_.control->on_progress(p);
   }
 
@@ -469,6 +511,7 @@ class BandSolver {
   int band_ = 0;
   SweepSetup setup_;
   TransportState b_, x_, tx_, next_, diff_;
+  Eigen::MatrixXf first_;  // one veiled lamp's first scattering
   SweepResult result_;
 };
 
@@ -479,15 +522,18 @@ void plan(Context& ctx, SolveReport& report) {
   const int nb = wl.size();
   ctx.skip.assign(nb, false);
   if (!ctx.settings.plan) {
-    report.decisions.push_back({"planner", "off (settings.plan = false)", "every band, light and order solved"});
+    report.decisions.push_back(
+        {"planner", "off (settings.plan = false)", "every band, light and order solved"});
     return;
   }
   // Storage of the medium.
   if (ctx.media.front().stride == 0)
-    report.decisions.push_back({"medium", "homogeneous water", "one value per band, no voxel grid stored"});
+    report.decisions.push_back(
+        {"medium", "homogeneous water", "one value per band, no voxel grid stored"});
   else
-    report.decisions.push_back({"medium", sc.plume ? "a plume makes the water vary" : "depth layers make the water vary",
-                                "per-voxel coefficients and phase moments"});
+    report.decisions.push_back(
+        {"medium", sc.plume ? "a plume makes the water vary" : "depth layers make the water vary",
+         "per-voxel coefficients and phase moments"});
   // Bands the default sensor cannot see.
   const auto seen = spectral::cie_srgb_sensor(wl).sees_band();
   int skipped = 0;
@@ -496,8 +542,10 @@ void plan(Context& ctx, SolveReport& report) {
       ctx.skip[b] = true;
       ++skipped;
     }
-  report.decisions.push_back({"bands", skipped ? std::to_string(skipped) + " band(s) outside the CIE observer"
-                                               : "the CIE sRGB sensor sees all " + std::to_string(nb) + " bands",
+  report.decisions.push_back({"bands",
+                              skipped
+                                  ? std::to_string(skipped) + " band(s) outside the CIE observer"
+                                  : "the CIE sRGB sensor sees all " + std::to_string(nb) + " bands",
                               skipped ? "skipped, no effect on colour frames" : "all solved"});
   // Single scattering when the scattering optical thickness is small.
   double tau_s = 0.0;
@@ -506,10 +554,12 @@ void plan(Context& ctx, SolveReport& report) {
     for (double s : m.sigma_s) tau_s = std::max(tau_s, s * diag);
   if (tau_s < 0.01) {
     ctx.single_scattering = true;
-    report.decisions.push_back({"orders", "scattering optical thickness across the domain " + fmt(tau_s) + " < 0.01",
-                                "first order only; higher orders add < " + fmt(100 * tau_s) + " %"});
+    report.decisions.push_back(
+        {"orders", "scattering optical thickness across the domain " + fmt(tau_s) + " < 0.01",
+         "first order only; higher orders add < " + fmt(100 * tau_s) + " %"});
   } else {
-    report.decisions.push_back({"orders", "scattering optical thickness across the domain " + fmt(tau_s),
+    report.decisions.push_back({"orders",
+                                "scattering optical thickness across the domain " + fmt(tau_s),
                                 "multiple scattering iterated to tolerance"});
   }
 }
@@ -532,18 +582,23 @@ void plan_sun(const scene::SceneDesc& in, scene::SceneDesc& out, const SolverSet
   double sun_e = 0.0, lamp_e = 0.0;
   for (int k = 0; k < in.wavelengths.size(); ++k) {
     const double c = w.sigma_a[k] + w.sigma_s[k];
-    sun_e += sun->irradiance_w_m2[k] * sw.cos_air * sw.transmitted * std::exp(-c * depth / -sw.direction.z());
+    sun_e += sun->irradiance_w_m2[k] * sw.cos_air * sw.transmitted *
+             std::exp(-c * depth / -sw.direction.z());
     for (const auto& l : in.lights)
       if (const auto* lamp = std::get_if<scene::LampDesc>(&l.light)) {
-        const double h = std::max(0.1, scene::world_position(*lamp, in.vehicle).z() - in.domain.min.z());
+        const double h =
+            std::max(0.1, scene::world_position(*lamp, in.vehicle).z() - in.domain.min.z());
         lamp_e += lamp->intensity_w_sr[k] * std::exp(-c * h) / (h * h);
       }
   }
   if (sun_e < 1e-3 * lamp_e) {
     out.lights.erase(std::remove_if(out.lights.begin(), out.lights.end(),
-                                    [](const scene::LightDesc& l) { return std::holds_alternative<scene::SunDesc>(l.light); }),
+                                    [](const scene::LightDesc& l) {
+                                      return std::holds_alternative<scene::SunDesc>(l.light);
+                                    }),
                      out.lights.end());
-    decisions.push_back({"sun", "its seabed irradiance is " + fmt(sun_e / lamp_e, 2) + " of the lamps'",
+    decisions.push_back({"sun",
+                         "its seabed irradiance is " + fmt(sun_e / lamp_e, 2) + " of the lamps'",
                          "skipped; changes seabed irradiance by < 0.1 %"});
   }
 }
@@ -573,11 +628,14 @@ void plan_clip(scene::SceneDesc& sc, SolverSettings& st, std::vector<Decision>& 
   if (!lamps) return;
   const optics::WaterIop w = optics::make_water_iop(sc.water, sc.wavelengths);
   double a = w.sigma_a.min_value();
-  for (const auto& layer : sc.layers) a = std::min(a, optics::make_water_iop(layer.water, sc.wavelengths).sigma_a.min_value());
+  for (const auto& layer : sc.layers)
+    a = std::min(a, optics::make_water_iop(layer.water, sc.wavelengths).sigma_a.min_value());
   const double r = a > 0.0 ? std::log(1e5) / a : 1e30;
-  Eigen::Vector2d lo = sc.vehicle.position.head<2>().array() - 1.0, hi = sc.vehicle.position.head<2>().array() + 1.0;
+  Eigen::Vector2d lo = sc.vehicle.position.head<2>().array() - 1.0,
+                  hi = sc.vehicle.position.head<2>().array() + 1.0;
   for (const auto& l : sc.lights) {
-    const Eigen::Vector2d p = scene::world_position(std::get<scene::LampDesc>(l.light), sc.vehicle).head<2>();
+    const Eigen::Vector2d p =
+        scene::world_position(std::get<scene::LampDesc>(l.light), sc.vehicle).head<2>();
     lo = lo.cwiseMin(Eigen::Vector2d(p.array() - r));
     hi = hi.cwiseMax(Eigen::Vector2d(p.array() + r));
   }
@@ -587,7 +645,8 @@ void plan_clip(scene::SceneDesc& sc, SolverSettings& st, std::vector<Decision>& 
   for (int ax = 0; ax < 2; ++ax) {
     // On the original voxel boundaries, so the voxels that stay are the same voxels.
     const double voxel = size[ax] / grid[ax];
-    const double new_lo = sc.domain.min[ax] + std::max(0.0, std::floor((lo[ax] - sc.domain.min[ax]) / voxel)) * voxel;
+    const double new_lo =
+        sc.domain.min[ax] + std::max(0.0, std::floor((lo[ax] - sc.domain.min[ax]) / voxel)) * voxel;
     const double new_hi = std::min(sc.domain.max[ax], hi[ax]);
     if (sc.domain.max[ax] - sc.domain.min[ax] - (new_hi - new_lo) < voxel) continue;
     grid[ax] = std::max(1, static_cast<int>(std::ceil((new_hi - new_lo) / voxel)));
@@ -596,15 +655,18 @@ void plan_clip(scene::SceneDesc& sc, SolverSettings& st, std::vector<Decision>& 
     clipped = true;
   }
   if (!clipped) {
-    decisions.push_back({"grid", "the lamps' light reaches every side (1e-5 of their power travels " + fmt(r, 3) + " m)",
-                         "not clipped"});
+    decisions.push_back(
+        {"grid",
+         "the lamps' light reaches every side (1e-5 of their power travels " + fmt(r, 3) + " m)",
+         "not clipped"});
     return;
   }
   const double kept = double(grid[0]) * grid[1] / (double(st.grid[0]) * st.grid[1]);
   st.grid = grid;
-  decisions.push_back({"grid", "less than 1e-5 of the lamps' power travels beyond " + fmt(r, 3) + " m",
-                       "clipped laterally to " + std::to_string(grid[0]) + " x " + std::to_string(grid[1]) + " columns, " +
-                           fmt(100 * (1 - kept), 3) + " % fewer voxels"});
+  decisions.push_back(
+      {"grid", "less than 1e-5 of the lamps' power travels beyond " + fmt(r, 3) + " m",
+       "clipped laterally to " + std::to_string(grid[0]) + " x " + std::to_string(grid[1]) +
+           " columns, " + fmt(100 * (1 - kept), 3) + " % fewer voxels"});
 }
 
 }  // namespace
@@ -627,15 +689,17 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const std::string& scene_ya
   ctx.settings = planned;
   ctx.control = &control;
   ctx.t0 = t0;
-  if (ctx.settings.threads <= 0) ctx.settings.threads = std::max(1u, std::thread::hardware_concurrency());
+  if (ctx.settings.threads <= 0)
+    ctx.settings.threads = std::max(1u, std::thread::hardware_concurrency());
   ctx.quad = make_quadrature(settings);
   // The SH order the quadrature can carry.
   const int max_order = settings.quadrature == scene::QuadratureKind::level_symmetric
                             ? std::max(1, settings.sn_order - 1)
                             : std::max(1, std::min(settings.polar - 1, settings.azimuthal / 2 - 1));
   if (ctx.settings.sh_order > max_order) {
-    report.decisions.push_back({"sh_order", "order " + std::to_string(settings.sh_order) + " needs more than " +
-                                                ctx.quad.name + " integrates",
+    report.decisions.push_back({"sh_order",
+                                "order " + std::to_string(settings.sh_order) + " needs more than " +
+                                    ctx.quad.name + " integrates",
                                 "lowered to " + std::to_string(max_order)});
     ctx.settings.sh_order = max_order;
   }
@@ -657,18 +721,50 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const std::string& scene_ya
     const auto* lamp = std::get_if<scene::LampDesc>(&l.light);
     return lamp && lamp->mount == scene::Mount::vehicle;
   };
+  auto is_world_lamp = [](const scene::LightDesc& l) {
+    const auto* lamp = std::get_if<scene::LampDesc>(&l.light);
+    return lamp && lamp->mount == scene::Mount::world;
+  };
   vol.vehicle_split = ctx.settings.split_vehicle_lamps &&
                       std::any_of(scene.lights.begin(), scene.lights.end(), is_vehicle_lamp);
+  // The veil follows no periodic copies of a lamp, so in a periodic slab the
+  // world lamps' first scattering stays in the solve.
+  const bool world_lamps = std::any_of(scene.lights.begin(), scene.lights.end(), is_world_lamp);
+  const bool periodic = ctx.bounds.periodic_x || ctx.bounds.periodic_y;
+  vol.world_split = ctx.settings.split_world_lamps && world_lamps && !periodic;
+  if (world_lamps && ctx.settings.split_world_lamps)
+    report.decisions.push_back(
+        vol.world_split
+            ? Decision{"world lamps",
+                       "SH order " + std::to_string(ctx.settings.sh_order) +
+                           " cannot carry their first scattering's peaked phase function",
+                       "frames compute it along each ray with the exact phase function; the volume "
+                       "stores orders >= 2"}
+            : Decision{"world lamps", "periodic sides: frames would miss the lamps' copies",
+                       "their first scattering stays in the solve (SH order " +
+                           std::to_string(ctx.settings.sh_order) + ")"});
+  auto make_set = [&](const scene::SceneDesc& sc, bool vehicle, bool sky) {
+    LightSet set{
+        load_direct(sc, g, ctx.bounds, ctx.media, objects, load_options), vehicle, sky, {}};
+    // One entry per direct load: lamps and suns have one, the sky none.
+    for (const auto& l : sc.lights)
+      if (!std::holds_alternative<scene::SkyDesc>(l.light))
+        set.veiled.push_back(vol.world_split && is_world_lamp(l));
+    if (set.veiled.size() != set.direct.lights.size())
+      throw std::logic_error("solve: light loads out of step");
+    return set;
+  };
   if (vol.vehicle_split) {
     scene::SceneDesc fixed = scene, vehicle = scene;
     std::erase_if(fixed.lights, is_vehicle_lamp);
     std::erase_if(vehicle.lights, [&](const scene::LightDesc& l) { return !is_vehicle_lamp(l); });
-    if (!fixed.lights.empty()) ctx.sets.push_back({load_direct(fixed, g, ctx.bounds, ctx.media, objects, load_options), false, true});
-    ctx.sets.push_back({load_direct(vehicle, g, ctx.bounds, ctx.media, objects, load_options), true, false});
+    if (!fixed.lights.empty()) ctx.sets.push_back(make_set(fixed, false, true));
+    ctx.sets.push_back(make_set(vehicle, true, false));
     report.decisions.push_back({"vehicle lamps", "they move with the vehicle in frames",
-                                "solved apart from the other lights; frames add their first scattering and move the rest"});
+                                "solved apart from the other lights; frames add their first "
+                                "scattering and move the rest"});
   } else {
-    ctx.sets.push_back({load_direct(scene, g, ctx.bounds, ctx.media, objects, load_options), false, true});
+    ctx.sets.push_back(make_set(scene, false, true));
   }
   report.direct_seconds = seconds_since(t_phase);
   const int nb = scene.wavelengths.size();

@@ -28,13 +28,17 @@ struct SolverSettings {
   int max_orders = 1000;
   bool delta_m = true;
   Acceleration acceleration = Acceleration::automatic;
-  int threads = 0;          // 0: all cores
-  int rays_per_patch = 4;   // direct-light rays per boundary cell, per axis
-  bool plan = true;         // let the planner skip what the scene does not need
+  int threads = 0;         // 0: all cores
+  int rays_per_patch = 4;  // direct-light rays per boundary cell, per axis
+  bool plan = true;        // let the planner skip what the scene does not need
   // Solve the vehicle lamps' light apart from the other lights, so that frames
   // can move it with the vehicle (docs/renderer.md). Costs a second solve per
   // band when the scene has both.
   bool split_vehicle_lamps = true;
+  // Leave the world lamps' first scattering out of the stored source: frames
+  // compute it along each ray with the exact phase function, which no SH order
+  // carries in forward-peaked water (docs/solver.md). Open sides only.
+  bool split_world_lamps = true;
 };
 
 // Preset values, then the scene's overrides. The SH order is capped at what the
@@ -51,8 +55,8 @@ struct Decision {
 struct BandReport {
   double nm = 0.0;
   bool skipped = false;
-  std::string method;             // "source iteration", "gmres", "single scattering"
-  int sweeps = 0;                 // transport sweeps (one scattering order each in source iteration)
+  std::string method;  // "source iteration", "gmres", "single scattering"
+  int sweeps = 0;      // transport sweeps (one scattering order each in source iteration)
   std::vector<double> residuals;  // after each sweep
   bool converged = false;
   double seconds = 0.0;
@@ -60,7 +64,8 @@ struct BandReport {
   // Energy balance, W: emitted = absorbed_water + absorbed_surfaces + escaped (+ lost).
   double emitted = 0, absorbed_water = 0, absorbed_surfaces = 0, escaped = 0, lost = 0;
   double balance_error() const {
-    return emitted > 0.0 ? (emitted - absorbed_water - absorbed_surfaces - escaped - lost) / emitted : 0.0;
+    return emitted > 0.0 ? (emitted - absorbed_water - absorbed_surfaces - escaped - lost) / emitted
+                         : 0.0;
   }
   double negative_source_fraction = 0.0;  // SH ringing, clamped at evaluation
   double max_albedo = 0.0;                // scaled single-scattering albedo
@@ -74,8 +79,8 @@ struct SolveReport {
   std::vector<BandReport> bands;
   double seconds = 0.0;
   double media_seconds = 0.0, direct_seconds = 0.0;  // where the time went before the bands
-  std::size_t memory_bytes = 0;  // peak of the big arrays, estimated
-  std::string text() const;      // the human-readable report
+  std::size_t memory_bytes = 0;                      // peak of the big arrays, estimated
+  std::string text() const;                          // the human-readable report
 };
 
 // The solved light field, as the renderer and probes use it.
@@ -84,7 +89,8 @@ struct SolvedBand {
   bool skipped = false;
   // ncoef x voxels (column-major): SH moments of the source G, all orders. In a
   // split volume (SolvedVolume::vehicle_split) only the lights that stay put
-  // (world lamps, sun, sky); empty when there are none.
+  // (world lamps, sun, sky); empty when there are none. With world_split, the
+  // world lamps' first scattering is left out.
   std::vector<float> source;
   // Split volumes only: the vehicle lamps' source beyond their first
   // scattering (orders >= 2, with what the seabed and objects send back), same
@@ -92,8 +98,9 @@ struct SolvedBand {
   std::vector<float> vehicle_source;
   std::vector<double> seabed_direct;   // irradiance per column, W/m^2, every light
   std::vector<double> seabed_diffuse;  // irradiance per column, W/m^2, every light
-  std::vector<double> seabed_diffuse_vehicle;  // split volumes: the vehicle lamps' share of seabed_diffuse
-  std::vector<double> seabed_albedo;   // per column
+  std::vector<double>
+      seabed_diffuse_vehicle;         // split volumes: the vehicle lamps' share of seabed_diffuse
+  std::vector<double> seabed_albedo;  // per column
 };
 
 struct SolvedVolume {
@@ -105,6 +112,9 @@ struct SolvedVolume {
   // The vehicle lamps' light is kept apart: `source` holds the other lights,
   // `vehicle_source` the lamps' orders >= 2 (solved at scene.vehicle).
   bool vehicle_split = false;
+  // `source` leaves out the world lamps' first scattering (orders >= 2 of
+  // theirs, every order of the sun and sky); frames compute it along rays.
+  bool world_split = false;
   std::vector<SolvedBand> bands;
   SolveReport report;
 };

@@ -121,6 +121,7 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
   w.str(v.quadrature);
   w.pod<std::int32_t>(v.sh_order);
   w.pod<std::uint8_t>(v.vehicle_split);
+  w.pod<std::uint8_t>(v.world_split);
   w.pod<std::int32_t>(static_cast<std::int32_t>(v.bands.size()));
   for (const auto& b : v.bands) {
     const BandMedium& m = b.medium;
@@ -145,7 +146,7 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
   for (int n : s.grid) w.pod<std::int32_t>(n);
   for (int n : {static_cast<int>(s.quadrature), s.sn_order, s.polar, s.azimuthal, s.sh_order, s.max_orders,
                 static_cast<int>(s.delta_m), static_cast<int>(s.acceleration), s.rays_per_patch,
-                static_cast<int>(s.split_vehicle_lamps)})
+                static_cast<int>(s.split_vehicle_lamps), static_cast<int>(s.split_world_lamps)})
     w.pod<std::int32_t>(n);
   w.pod(s.tolerance);
   w.str(r.quadrature);
@@ -217,6 +218,7 @@ SolvedVolume read_volume(const std::string& path) {
   v.quadrature = r.str();
   v.sh_order = r.pod<std::int32_t>();
   v.vehicle_split = r.pod<std::uint8_t>() != 0;
+  v.world_split = r.pod<std::uint8_t>() != 0;
   const int nb = r.pod<std::int32_t>();
   for (int k = 0; k < nb; ++k) {
     SolvedBand b;
@@ -252,6 +254,7 @@ SolvedVolume read_volume(const std::string& path) {
   s.acceleration = static_cast<Acceleration>(r.pod<std::int32_t>());
   s.rays_per_patch = r.pod<std::int32_t>();
   s.split_vehicle_lamps = r.pod<std::int32_t>() != 0;
+  s.split_world_lamps = r.pod<std::int32_t>() != 0;
   s.tolerance = r.pod<double>();
   rep.quadrature = r.str();
   rep.voxels = r.pod<std::uint64_t>();

@@ -11,7 +11,7 @@
 namespace murk::solver {
 
 // 2: vehicle lamps solved apart (vehicle_source, seabed_diffuse_vehicle).
-inline constexpr std::uint32_t kVolumeFormatVersion = 2;
+inline constexpr std::uint32_t kVolumeFormatVersion = 3;
 
 // Throws std::runtime_error when the file cannot be written.
 void write_volume(const SolvedVolume& v, const std::string& path);

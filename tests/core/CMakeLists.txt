@@ -14,7 +14,7 @@ murk_unit_test(path_tracer_test path_tracer_test.cpp murk::reference murk::solve
 murk_unit_test(light_tracer_test light_tracer_test.cpp murk::reference)
 murk_unit_test(reference_frame_test reference_frame_test.cpp murk::reference murk::render murk::solver)
 murk_unit_test(dom_validation_test dom_validation_test.cpp murk::reference murk::solver)
-murk_unit_test(light_field_test light_field_test.cpp murk::solver)
+murk_unit_test(light_field_test light_field_test.cpp murk::solver murk::reference)
 murk_unit_test(camera_test camera_test.cpp murk::render)
 murk_unit_test(trajectory_test trajectory_test.cpp murk::render)
 murk_unit_test(renderer_test renderer_test.cpp murk::render)

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "murk/core/optics/water_iop.h"
+#include "murk/core/reference/path_tracer.h"
 #include "murk/core/scene/scene_loader.h"
 
 using namespace murk;
@@ -17,10 +19,13 @@ solver::SolvedVolume solve_text(const std::string& yaml, bool split = true) {
   return solver::solve(s, yaml, st);
 }
 
-Eigen::Vector3d dir(double x, double y, double z) { return Eigen::Vector3d(x, y, z).normalized(); }
+Eigen::Vector3d dir(double x, double y, double z) {
+  return Eigen::Vector3d(x, y, z).normalized();
+}
 
 // The ratio-of-RMS difference between two sets of band values.
-double relative_rms(const std::vector<std::vector<float>>& a, const std::vector<std::vector<float>>& b) {
+double relative_rms(const std::vector<std::vector<float>>& a,
+                    const std::vector<std::vector<float>>& b) {
   double d = 0.0, n = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i)
     for (std::size_t k = 0; k < a[i].size(); ++k) {
@@ -50,15 +55,16 @@ solver: {grid: [4, 4, 4], directions: S4, sh_order: 1}
   const solver::LightField field(vol);
   const auto& sc = vol.scene;
   const optics::WaterIop iop = optics::make_water_iop(sc.water, sc.wavelengths);
-  const Eigen::Vector3d camera = sc.vehicle.position + scene::world_from_vehicle(sc.vehicle) * Eigen::Vector3d(0.3, 0, -0.1);
-  const Eigen::Vector3d rays[] = {dir(0, 0, -1), dir(0.4, 0.1, -1), dir(-0.3, 0.6, -1), dir(1, 0, -0.2),
-                                  dir(0.2, -1, 0.1), dir(-1, -0.2, 0.3)};
+  const Eigen::Vector3d camera =
+      sc.vehicle.position + scene::world_from_vehicle(sc.vehicle) * Eigen::Vector3d(0.3, 0, -0.1);
+  const Eigen::Vector3d rays[] = {dir(0, 0, -1),   dir(0.4, 0.1, -1), dir(-0.3, 0.6, -1),
+                                  dir(1, 0, -0.2), dir(0.2, -1, 0.1), dir(-1, -0.2, 0.3)};
   std::vector<float> out(std::size_t(field.band_stride()));
   for (const auto& d : rays) {
     const solver::RayStop stop = field.trace(camera, d);
     ASSERT_GT(stop.t, 0.5);
     std::fill(out.begin(), out.end(), 0.0f);
-    field.add_vehicle_veil(camera, d, stop.t, out);
+    field.add_lamp_veil(camera, d, stop.t, out);
     for (int k = 0; k < field.bands(); k += 3) {
       const double kt = vol.bands[k].medium.sigma_t[0];
       double expected = 0.0;
@@ -67,14 +73,16 @@ solver: {grid: [4, 4, 4], directions: S4, sh_order: 1}
       for (const auto& l : sc.lights) {
         const auto& lamp = std::get<scene::LampDesc>(l.light);
         const Eigen::Vector3d pos = scene::world_position(lamp, sc.vehicle);
-        const Eigen::Vector3d axis = (scene::world_from_vehicle(sc.vehicle) * lamp.direction).normalized();
+        const Eigen::Vector3d axis =
+            (scene::world_from_vehicle(sc.vehicle) * lamp.direction).normalized();
         for (int i = 0; i < n; ++i) {
           const double t = (i + 0.5) * dt;
           const Eigen::Vector3d to = camera + t * d - pos;
           const double r = to.norm();
           const double mu = std::clamp(-to.dot(d) / r, -1.0, 1.0);
           expected += lamp.falloff(to.dot(axis) / r) * lamp.intensity_w_sr[k] * iop.sigma_s[k] *
-                      iop.phase[k].eval_angle(std::acos(mu)) * std::exp(-kt * (t + r)) / (r * r) * dt;
+                      iop.phase[k].eval_angle(std::acos(mu)) * std::exp(-kt * (t + r)) / (r * r) *
+                      dt;
         }
       }
       ASSERT_GT(expected, 0.0);
@@ -99,7 +107,8 @@ TEST(LightField, SplitVolumesDoNotCountTheFirstScatteringTwice) {
            "water: {absorption: 0.15, scattering: 0.4, phase: isotropic}\n"
            "seabed: {albedo: 0.3}\n"
            "vehicle: {position: [0.1, 0.05, 1.6]}\n"
-           "lights: [{type: spot, mount: vehicle, offset: [0.3, 0, -0.1], aim: [0.2, 0, -1], inner_deg: 30, "
+           "lights: [{type: spot, mount: vehicle, offset: [0.3, 0, -0.1], aim: [0.2, 0, -1], "
+           "inner_deg: 30, "
            "outer_deg: 45, intensity_w_sr: 5}]\n"
            "solver: {grid: [" +
            std::to_string(n) + ", " + std::to_string(n) + ", " + std::to_string(n * 3 / 4) +
@@ -118,7 +127,7 @@ TEST(LightField, SplitVolumesDoNotCountTheFirstScatteringTwice) {
         std::vector<float> x(std::size_t(split.band_stride())), y = x, v = x;
         split.in_scattered(camera, d, t, x);
         whole.in_scattered(camera, d, t, y);
-        split.add_vehicle_veil(camera, d, t, v);
+        split.add_lamp_veil(camera, d, t, v);
         a.push_back(x);
         b.push_back(y);
         ss += double(v[0]);
@@ -149,9 +158,11 @@ TEST(LightField, MovedVehicleLightMatchesASolveAtTheNewPose) {
            "water: {preset: coastal}\n"
            "seabed: {albedo: 0.3}\n"
            "vehicle: {position: [" +
-           std::to_string(x) + ", " + std::to_string(y) + ", 1.5], yaw_deg: " + std::to_string(yaw) +
+           std::to_string(x) + ", " + std::to_string(y) +
+           ", 1.5], yaw_deg: " + std::to_string(yaw) +
            "}\n"
-           "lights: [{type: spot, mount: vehicle, offset: [0.4, 0.2, -0.1], aim: [0.3, 0.1, -1], inner_deg: 30, "
+           "lights: [{type: spot, mount: vehicle, offset: [0.4, 0.2, -0.1], aim: [0.3, 0.1, -1], "
+           "inner_deg: 30, "
            "outer_deg: 45, intensity_w_sr: 5}]\n"
            "solver: {grid: [8, 8, 4], directions: S4, sh_order: 3, tolerance: 1e-6}\n";
   };
@@ -161,7 +172,8 @@ TEST(LightField, MovedVehicleLightMatchesASolveAtTheNewPose) {
     const solver::LightField moved = here.moved(there.scene.vehicle), solved(there);
     const Eigen::Vector3d camera = there.scene.vehicle.position + Eigen::Vector3d(0.13, 0.31, -0.1);
     std::vector<std::vector<float>> a, b, ea, eb;
-    for (const auto& d : {dir(0, 0, -1), dir(0.5, 0.2, -1), dir(-0.4, 0.7, -1), dir(0.9, -0.6, -0.5)}) {
+    for (const auto& d :
+         {dir(0, 0, -1), dir(0.5, 0.2, -1), dir(-0.4, 0.7, -1), dir(0.9, -0.6, -0.5)}) {
       const solver::RayStop stop = moved.trace(camera, d);
       std::vector<float> l(std::size_t(moved.band_stride())), m = l, u = l, v = l;
       moved.in_scattered(camera, d, stop.t, l);
@@ -174,8 +186,57 @@ TEST(LightField, MovedVehicleLightMatchesASolveAtTheNewPose) {
       eb.push_back(v);
     }
     EXPECT_LT(relative_rms(a, b), tolerance) << "moved by " << x << ", " << y << ", turned " << yaw;
-    EXPECT_LT(relative_rms(ea, eb), tolerance) << "moved by " << x << ", " << y << ", turned " << yaw;
+    EXPECT_LT(relative_rms(ea, eb), tolerance)
+        << "moved by " << x << ", " << y << ", turned " << yaw;
   };
   compare(0, 0, 90, 1e-5);
   compare(1.0, -0.5, 0, 3e-3);
+}
+
+TEST(LightField, WorldLampVeilCarriesThePeakedFirstScatteringToTheReference) {
+  // A world spot 0.8 m above a camera that looks down into 1.2 m of turbid
+  // Petzold water over mud. What the camera sees is the lamp's light scattered
+  // back, at 150-180 degrees, where the delta-M truncated phase function of
+  // SH order 3 is far from Petzold's. Left in the SH source, the first
+  // scattering makes these radiances 13-77 % too dark (measured); computed
+  // along the rays with the exact phase function (world_split), 5-22 %. What
+  // remains is the higher orders' backscatter, which SH 3 truncates too (it
+  // grows on a finer grid: 7-29 % on 32 x 32 x 16), hence the 25 % allowance.
+  // Straight down is left out: there the reference's paths that scatter back
+  // past the lamp make it heavy-tailed.
+  const std::string yaml = R"(
+domain: {size: [4, 4, 2], origin: [-2, -2, 0]}
+spectrum: {bands: [500]}
+water: {absorption: 0.3, scattering: 3.0, phase: petzold}
+seabed: {albedo: mud}
+lights: [{type: spot, position: [0, 0, 2.0], direction: [0, 0, -1], inner_deg: 30, outer_deg: 45, power_w: 20}]
+solver: {grid: [16, 16, 8], directions: S8, sh_order: 3, tolerance: 1e-5}
+)";
+  const scene::SceneDesc sc = scene::load_scene_string(yaml);
+  solver::SolverSettings st = solver::resolve_settings(sc);
+  const solver::SolvedVolume split = solver::solve(sc, yaml, st);
+  st.split_world_lamps = false;
+  const solver::SolvedVolume whole = solver::solve(sc, yaml, st);
+  ASSERT_TRUE(split.world_split);
+  ASSERT_FALSE(whole.world_split);
+  const solver::LightField with_veil(split), all_sh(whole);
+  const Eigen::Vector3d camera(0.1, 0.05, 1.2);
+  const std::vector<Eigen::Vector3d> from = {dir(0.1, 0.2, -1), dir(0.3, 0.1, -1),
+                                             dir(-0.2, 0.5, -1), dir(0.7, -0.4, -1)};
+  reference::ReferenceOptions o;
+  o.paths = 200000;
+  const auto mc = reference::reference_probe(sc, camera, from, o);
+  double worst_veil = 0.0, worst_sh = 0.0;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const double ref = mc.radiance[i].mean[0], se = mc.radiance[i].stderr_[0];
+    const double veil = with_veil.radiance(camera, from[i])[0],
+                 sh = all_sh.radiance(camera, from[i])[0];
+    std::printf("  from (%5.2f, %5.2f, %5.2f): reference %.4g +- %.2g, veil %+.3f, SH only %+.3f\n",
+                from[i].x(), from[i].y(), from[i].z(), ref, se, veil / ref - 1.0, sh / ref - 1.0);
+    EXPECT_NEAR(veil / ref, 1.0, 4.0 * se / ref + 0.25) << "from " << from[i].transpose();
+    worst_veil = std::max(worst_veil, std::abs(veil / ref - 1.0));
+    worst_sh = std::max(worst_sh, std::abs(sh / ref - 1.0));
+  }
+  EXPECT_LT(worst_veil, 0.5 * worst_sh)
+      << "the exact first scattering should halve the worst error";
 }

@@ -18,12 +18,14 @@ using solver::SolvedVolume;
 namespace {
 
 SolvedVolume solve_yaml(const std::string& yaml, double tolerance = 1e-7,
-                        solver::Acceleration accel = solver::Acceleration::automatic) {
+                        solver::Acceleration accel = solver::Acceleration::automatic,
+                        bool split_world_lamps = true) {
   const scene::SceneDesc s = scene::load_scene_string(yaml, "test.yaml");
   solver::SolverSettings st = solver::resolve_settings(s);
   st.tolerance = tolerance;
   st.acceleration = accel;
   st.threads = 2;
+  st.split_world_lamps = split_world_lamps;
   return solver::solve(s, yaml, st);
 }
 
@@ -33,7 +35,9 @@ void expect_balanced(const SolvedVolume& v, double tol, const std::string& what)
     EXPECT_LT(std::abs(b.balance_error()), tol)
         << what << " band " << b.nm << ": emitted " << b.emitted << " absorbed " << b.absorbed_water
         << " surfaces " << b.absorbed_surfaces << " escaped " << b.escaped;
-    EXPECT_TRUE(std::isfinite(b.emitted) && std::isfinite(b.absorbed_water) && std::isfinite(b.escaped)) << what;
+    EXPECT_TRUE(std::isfinite(b.emitted) && std::isfinite(b.absorbed_water) &&
+                std::isfinite(b.escaped))
+        << what;
   }
 }
 
@@ -77,13 +81,15 @@ TEST(Solver, BeerLambertFromAPointLight) {
   const Eigen::Vector3d lamp(0.1, -0.2, 3.05);
   const auto& desc = std::get<scene::LampDesc>(v.scene.lights[0].light);
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(1.3, 0.4, 1.1), Eigen::Vector3d(-2.5, 2.2, 5.7),
-                                  Eigen::Vector3d(0.1, -0.2, 0.2)}) {
+                                   Eigen::Vector3d(0.1, -0.2, 0.2)}) {
     const double r = (p - lamp).norm();
     const auto probe = field.probe(p, {}, 4);
     for (int k = 0; k < field.bands(); ++k) {
       const double exact = desc.intensity_w_sr[k] * std::exp(-0.3 * r) / (r * r);
-      EXPECT_NEAR(probe.direct_scalar[k] / exact, 1.0, 1e-5) << "at " << p.transpose() << " band " << k;
-      EXPECT_NEAR(probe.e_scalar[k], probe.direct_scalar[k], 1e-12) << "no scattering, no diffuse light";
+      EXPECT_NEAR(probe.direct_scalar[k] / exact, 1.0, 1e-5)
+          << "at " << p.transpose() << " band " << k;
+      EXPECT_NEAR(probe.e_scalar[k], probe.direct_scalar[k], 1e-12)
+          << "no scattering, no diffuse light";
     }
   }
   expect_balanced(v, 1e-9, "absorbing box");
@@ -105,7 +111,8 @@ solver: {grid: [6, 6, 6], directions: S4, sh_order: 1}
   const solver::LightField field(v);
   const Eigen::Vector3d lamp(0.1, -0.2, 2.5);
   const auto& desc = std::get<scene::LampDesc>(v.scene.lights[0].light);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(1.3, 0.4, 1.1), Eigen::Vector3d(-1.4, 1.45, 0.2)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(1.3, 0.4, 1.1), Eigen::Vector3d(-1.4, 1.45, 0.2)}) {
     double lattice = 0.0;
     for (int i = -80; i <= 80; ++i)
       for (int j = -80; j <= 80; ++j) {
@@ -117,8 +124,10 @@ solver: {grid: [6, 6, 6], directions: S4, sh_order: 1}
       const double exact = desc.intensity_w_sr[k] * lattice;
       // The light field sums copies out to kFrameLampImageDepth (7) optical
       // depths; in this small absorbing slab the rest add 2-4e-4.
-      EXPECT_NEAR(probe.direct_scalar[k] / exact, 1.0, 6e-4) << "at " << p.transpose() << " band " << k;
-      EXPECT_NEAR(probe.e_scalar[k], probe.direct_scalar[k], 1e-12) << "no scattering, no diffuse light";
+      EXPECT_NEAR(probe.direct_scalar[k] / exact, 1.0, 6e-4)
+          << "at " << p.transpose() << " band " << k;
+      EXPECT_NEAR(probe.e_scalar[k], probe.direct_scalar[k], 1e-12)
+          << "no scattering, no diffuse light";
     }
   }
   expect_balanced(v, 1e-9, "periodic absorbing slab");
@@ -130,6 +139,8 @@ TEST(Solver, PeriodicSlabMatchesAnOpenSlabFilledWithTheLampsCopies) {
   // differ by the copies further out and the light lost through the open
   // sides (both below 1 % here) and by their discretisations (the periodic
   // solve carries the copies' light across its sides, the open one inside).
+  // Both keep the lamps' first scattering in the solve, so that they differ
+  // only there (a periodic solve cannot leave it to the frames' veil).
   const std::string water = R"(
 water: {absorption: 0.6, scattering: 0.9, phase: {type: henyey_greenstein, g: 0.6}}
 seabed: {albedo: 0.3}
@@ -139,29 +150,35 @@ spectrum: {bands: [500]}
 domain: {size: [2, 2, 2], origin: [-1, -1, 0], lateral: periodic}
 lights: [{type: point, position: [0, 0, 1.6], power_w: 20}]
 solver: {grid: [6, 6, 6], directions: S8, sh_order: 3}
-)", 1e-6);
+)",
+                                           1e-6);
   std::string copies = "lights:\n";
   for (int i = -2; i <= 2; ++i)
     for (int j = -2; j <= 2; ++j)
-      copies += "  - {type: point, position: [" + std::to_string(2 * i) + ", " + std::to_string(2 * j) + ", 1.6], power_w: 20}\n";
+      copies += "  - {type: point, position: [" + std::to_string(2 * i) + ", " +
+                std::to_string(2 * j) + ", 1.6], power_w: 20}\n";
   const SolvedVolume open = solve_yaml(water + copies + R"(
 domain: {size: [10, 10, 2], origin: [-5, -5, 0]}
 solver: {grid: [30, 30, 6], directions: S8, sh_order: 3}
-)", 1e-6);
+)",
+                                       1e-6, solver::Acceleration::automatic, false);
   const solver::LightField fp(periodic), fo(open);
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.5, 0.3, 0.4), Eigen::Vector3d(-0.8, 0.9, 1.2),
-                                  Eigen::Vector3d(0.95, -0.95, 1.9)}) {
+                                   Eigen::Vector3d(0.95, -0.95, 1.9)}) {
     const auto a = fp.probe(p, {}, 8), b = fo.probe(p, {}, 8);
-    EXPECT_NEAR(a.direct_scalar[0] / b.direct_scalar[0], 1.0, 0.01) << "direct at " << p.transpose();
+    EXPECT_NEAR(a.direct_scalar[0] / b.direct_scalar[0], 1.0, 0.01)
+        << "direct at " << p.transpose();
     EXPECT_NEAR(a.e_scalar[0] / b.e_scalar[0], 1.0, 0.02)
-        << "E_0 at " << p.transpose() << ": periodic " << a.e_scalar[0] << ", open with copies " << b.e_scalar[0];
+        << "E_0 at " << p.transpose() << ": periodic " << a.e_scalar[0] << ", open with copies "
+        << b.e_scalar[0];
   }
 }
 
 TEST(Solver, BeerLambertForACollimatedBeamThroughTheSurface) {
   for (const char* top : {"open", "water_surface"}) {
     const std::string yaml = std::string(R"(
-domain: {size: [4, 4, 10], lateral: periodic, top: )") + top + R"(, bottom: open}
+domain: {size: [4, 4, 10], lateral: periodic, top: )") +
+                             top + R"(, bottom: open}
 water: {absorption: [[380, 0.05], [780, 0.5]], scattering: 0.0, phase: isotropic}
 lights: [{type: sun, zenith_deg: 50, azimuth_deg: 30, irradiance: 1.0}]
 solver: {grid: [4, 4, 10], directions: S4, sh_order: 1}
@@ -176,7 +193,8 @@ solver: {grid: [4, 4, 10], directions: S4, sh_order: 1}
       const auto probe = field.probe(Eigen::Vector3d(1.7, 2.2, z), {}, 4);
       for (int k = 0; k < field.bands(); ++k) {
         const double a = v.bands[k].medium.sigma_a[0];
-        const double e0 = 1.0 * v.scene.wavelengths.width(k);  // W/m^2 in the band, normal to the beam
+        const double e0 =
+            1.0 * v.scene.wavelengths.width(k);  // W/m^2 in the band, normal to the beam
         const double exact = e0 * std::cos(th) * t * std::exp(-a * (10.0 - z) / cos_w);
         EXPECT_NEAR(probe.direct_down[k] / exact, 1.0, 1e-5) << top << " z=" << z << " band " << k;
       }
@@ -215,14 +233,16 @@ TEST(Solver, SemiInfiniteIsotropicSlabMatchesChandrasekhar) {
          << "water: {absorption: " << 1.0 - w << ", scattering: " << w << ", phase: isotropic}\n"
          << "lights: [{type: sun, zenith_deg: 0, irradiance: 1.0}]\n"
          << "spectrum: {bands: [500]}\n"
-         << "solver: {grid: [1, 1, " << nz << "], directions: {polar: 32, azimuthal: 4}, sh_order: 1, delta_m: false}\n";
+         << "solver: {grid: [1, 1, " << nz
+         << "], directions: {polar: 32, azimuthal: 4}, sh_order: 1, delta_m: false}\n";
     const SolvedVolume v = solve_yaml(yaml.str(), 1e-8);
     const auto& b = v.report.bands[0];
-    const double reflected = b.escaped / b.emitted;  // 40 optical depths: nothing leaves through the bottom
+    const double reflected =
+        b.escaped / b.emitted;  // 40 optical depths: nothing leaves through the bottom
     errors.push_back(std::abs(reflected - expected));
     EXPECT_NEAR(reflected, expected, 0.01) << "nz=" << nz << " H(1)=" << chandrasekhar_h(w, 1.0);
-    std::printf("semi-infinite slab, w=%.2f, %d layers: plane albedo %.6f, Chandrasekhar %.6f\n", w, nz, reflected,
-                expected);
+    std::printf("semi-infinite slab, w=%.2f, %d layers: plane albedo %.6f, Chandrasekhar %.6f\n", w,
+                nz, reflected, expected);
   }
   // Refining the layers shrinks the error (the step scheme is first order).
   EXPECT_LT(errors[1], errors[0]);
@@ -239,7 +259,8 @@ TEST(Solver, QuadratureRefinementConvergesToChandrasekhar) {
          << "water: {absorption: " << 1.0 - w << ", scattering: " << w << ", phase: isotropic}\n"
          << "lights: [{type: sun, zenith_deg: 0, irradiance: 1.0}]\n"
          << "spectrum: {bands: [500]}\n"
-         << "solver: {grid: [1, 1, 400], directions: {polar: " << polar << ", azimuthal: 4}, sh_order: 1}\n";
+         << "solver: {grid: [1, 1, 400], directions: {polar: " << polar
+         << ", azimuthal: 4}, sh_order: 1}\n";
     const SolvedVolume v = solve_yaml(yaml.str(), 1e-8);
     const auto& b = v.report.bands[0];
     errors.push_back(std::abs(b.escaped / b.emitted - expected));
@@ -268,7 +289,8 @@ solver: {grid: [60, 60, 4], directions: S4, sh_order: 3}
     const auto& a = clipped.report.bands[k];
     const auto& b = full.report.bands[k];
     EXPECT_NEAR(a.absorbed_water / a.emitted, b.absorbed_water / b.emitted, 1e-4) << "band " << k;
-    EXPECT_NEAR(a.absorbed_surfaces / a.emitted, b.absorbed_surfaces / b.emitted, 1e-4) << "band " << k;
+    EXPECT_NEAR(a.absorbed_surfaces / a.emitted, b.absorbed_surfaces / b.emitted, 1e-4)
+        << "band " << k;
   }
   expect_balanced(clipped, 1e-5, "clipped");
 }
@@ -297,22 +319,33 @@ TEST(Solver, ExtremesStayFinite) {
       {"albedo 1 - 1e-6",
        "water: {absorption: 1e-6, scattering: 0.999999, phase: isotropic}\n"
        "solver: {grid: 6, directions: S4, sh_order: 1, max_orders: 3000}\n"},
-      {"albedo 0", "water: {absorption: 0.5, scattering: 0, phase: isotropic}\nsolver: {grid: 6, directions: S4}\n"},
-      {"g 0.99", "water: {absorption: 0.1, scattering: 0.5, phase: {type: henyey_greenstein, g: 0.99}}\n"
-                 "solver: {grid: 6, directions: S8}\n"},
-      {"petzold", "water: {absorption: 0.1, scattering: 0.5, phase: petzold}\nsolver: {grid: 6, directions: S8}\n"},
-      {"voxel tau 1e-9", "water: {absorption: 1e-9, scattering: 1e-9, phase: isotropic}\nsolver: {grid: 6, directions: S4}\n"},
-      {"voxel tau 1e4", "water: {absorption: 5000, scattering: 5000, phase: isotropic}\nsolver: {grid: 4, directions: S4}\n"},
+      {"albedo 0",
+       "water: {absorption: 0.5, scattering: 0, phase: isotropic}\nsolver: {grid: 6, directions: "
+       "S4}\n"},
+      {"g 0.99",
+       "water: {absorption: 0.1, scattering: 0.5, phase: {type: henyey_greenstein, g: 0.99}}\n"
+       "solver: {grid: 6, directions: S8}\n"},
+      {"petzold",
+       "water: {absorption: 0.1, scattering: 0.5, phase: petzold}\nsolver: {grid: 6, directions: "
+       "S8}\n"},
+      {"voxel tau 1e-9",
+       "water: {absorption: 1e-9, scattering: 1e-9, phase: isotropic}\nsolver: {grid: 6, "
+       "directions: S4}\n"},
+      {"voxel tau 1e4",
+       "water: {absorption: 5000, scattering: 5000, phase: isotropic}\nsolver: {grid: 4, "
+       "directions: S4}\n"},
       {"1x1x1 grid", "water: {preset: coastal}\nsolver: {grid: 1, directions: S4}\n"},
       {"flat grid", "water: {preset: coastal}\nsolver: {grid: [16, 16, 1], directions: S4}\n"},
       {"band without scattering",
-       "spectrum: {bands: [450, 550]}\nwater: {absorption: 0.1, scattering: [0.3, 0], phase: isotropic}\n"
+       "spectrum: {bands: [450, 550]}\nwater: {absorption: 0.1, scattering: [0.3, 0], phase: "
+       "isotropic}\n"
        "solver: {grid: 6, directions: S4}\n"},
   };
   for (const auto& [what, body] : cases) {
-    for (const char* light : {"lights: [{type: point, position: [1, 1, 1], power_w: 50}]\n",           // a voxel corner
-                              "lights: [{type: point, position: [0, 1.3, 1.1], power_w: 50}]\n",       // on the boundary
-                              "lights: [{type: point, position: [0.7, 0.9, 1.2], power_w: 0}]\n"}) {  // no power
+    for (const char* light :
+         {"lights: [{type: point, position: [1, 1, 1], power_w: 50}]\n",          // a voxel corner
+          "lights: [{type: point, position: [0, 1.3, 1.1], power_w: 50}]\n",      // on the boundary
+          "lights: [{type: point, position: [0.7, 0.9, 1.2], power_w: 0}]\n"}) {  // no power
       const std::string yaml = "domain: {size: [3, 3, 3]}\nseabed: {albedo: 1.0}\n" + body + light;
       SCOPED_TRACE(what + std::string(" / ") + light);
       const SolvedVolume v = solve_yaml(yaml, 1e-6);
@@ -336,7 +369,8 @@ water: {absorption: 0.2, scattering: 0.8, phase: {type: henyey_greenstein, g: 0.
 lights: [{type: sun, zenith_deg: 30, irradiance: 1.0}]
 spectrum: {bands: [500]}
 solver: {grid: [2, 2, 60], directions: S8, sh_order: 5}
-)", 1e-6);
+)",
+                                    1e-6);
   expect_balanced(v, 1e-4, "thick slab");
   const solver::LightField field(v);
   const auto deep = field.probe(Eigen::Vector3d(1, 1, 0.2), {}, 8);
