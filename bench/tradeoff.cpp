@@ -291,6 +291,9 @@ Eigen::Vector3d clear_seabed_point(const scene::ObjectSet& objects, double x, do
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Render as murk render and the server do: freed frame buffers stay in the
+  // heap, so the timings leave out page faults on fresh pages (docs/renderer.md).
+  render::keep_freed_memory();
   std::string out_dir = "tradeoff_out";
   bool quick = false;
   double reference_seconds = 60.0;
