@@ -736,8 +736,8 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const std::string& scene_ya
     report.decisions.push_back(
         vol.world_split
             ? Decision{"world lamps",
-                       "SH order " + std::to_string(ctx.settings.sh_order) +
-                           " cannot carry their first scattering's peaked phase function",
+                       "a camera sees their first scattering at every angle of the phase function, which SH order " +
+                           std::to_string(ctx.settings.sh_order) + " truncates",
                        "frames compute it along each ray with the exact phase function; the volume "
                        "stores orders >= 2"}
             : Decision{"world lamps", "periodic sides: frames would miss the lamps' copies",

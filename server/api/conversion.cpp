@@ -498,7 +498,11 @@ VolumeSpec volume_spec(const v1::CreateVolumeRequest& request, const Limits& lim
     throw RequestError(Kind::resource_exhausted, "spectrum: " + std::to_string(spec.scene.wavelengths.size()) +
                                                      " bands is more than this server's limit of " +
                                                      std::to_string(limits.max_bands));
-  const std::uint64_t h = solver::fnv1a64(spec.yaml.data(), spec.yaml.size());
+  // The volume format version is hashed too: a solver that writes another
+  // format (and may solve the same scene differently) gets new ids, instead of
+  // serving volumes of the old format it cannot read.
+  const std::string keyed = spec.yaml + "\nvolume format " + std::to_string(solver::kVolumeFormatVersion);
+  const std::uint64_t h = solver::fnv1a64(keyed.data(), keyed.size());
   char id[17];
   std::snprintf(id, sizeof id, "%016llx", static_cast<unsigned long long>(h));
   spec.id = id;
