@@ -433,24 +433,30 @@ void LightField::Shared::build_phase_tables(const SolvedVolume& v) {
   phase.assign(std::size_t(kinds) * kPhaseEntries * stride, 0.0f);
   phase_truncated.assign(phase.size(), 0.0f);
   std::vector<double> legendre(std::size_t(order) + 1);
-  for (int kind = 0; kind < kinds; ++kind)
+  for (int kind = 0; kind < kinds; ++kind) {
+    std::vector<std::vector<double>> chi;  // per band, l = 0..L, less the truncated share f
     for (int k = 0; k < nb; ++k) {
-      const std::vector<double> chi = kind_phase[kind][k].legendre_moments(order + 1);
+      chi.push_back(kind_phase[kind][k].legendre_moments(order + 1));
       const double f = v.report.settings.delta_m
-                           ? std::clamp(chi[std::size_t(order) + 1], 0.0, 1.0 - 1e-9)
+                           ? std::clamp(chi.back()[std::size_t(order) + 1], 0.0, 1.0 - 1e-9)
                            : 0.0;
-      for (int i = 0; i < kPhaseEntries; ++i) {
-        const double x = double(i) / (kPhaseEntries - 1);
-        const double theta = 2.0 * std::asin(std::min(1.0, x * x));  // sin(theta / 2) = x^2
+      for (double& moment : chi.back()) moment -= f;
+    }
+    for (int i = 0; i < kPhaseEntries; ++i) {
+      const double x = double(i) / (kPhaseEntries - 1);
+      const double theta = 2.0 * std::asin(std::min(1.0, x * x));  // sin(theta / 2) = x^2
+      legendre_polynomials(std::cos(theta), legendre);
+      for (int k = 0; k < nb; ++k) {
         const std::size_t at = (std::size_t(kind) * kPhaseEntries + i) * stride + k;
         phase[at] = static_cast<float>(kind_phase[kind][k].eval_angle(theta));
-        legendre_polynomials(std::cos(theta), legendre);
         double p = 0.0;
         for (int l = 0; l <= order; ++l)
-          p += (2 * l + 1) / (4.0 * kPi) * (chi[std::size_t(l)] - f) * legendre[std::size_t(l)];
+          p += (2 * l + 1) / (4.0 * kPi) * chi[std::size_t(k)][std::size_t(l)] *
+               legendre[std::size_t(l)];
         phase_truncated[at] = static_cast<float>(p);
       }
     }
+  }
   if (uniform) return;
   // Which water each voxel holds (as build_media decides), and the plume's share of its scattering.
   const std::size_t nv = grid.count();

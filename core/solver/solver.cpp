@@ -180,15 +180,20 @@ void add_first_scattering(const Context& ctx, const LightLoad& light, int nb, in
 
 // The first-order state b of one light set: direct light's first scattering,
 // the seabed's reflection of direct light, object reflections and the sky at the top.
+// `veiled` receives the veiled lamps' share of b's source (LightSet::veiled).
 void first_order(const Context& ctx, const LightSet& set, int band, const SweepSetup& s,
-                 TransportState& b) {
+                 TransportState& b, Eigen::MatrixXf& veiled) {
   const Grid& g = ctx.grid;
   const DirectLoad& direct = set.direct;
   const int nb = direct.bands;
   b.resize(s);
   b.set_zero();
+  veiled.setZero(b.source.rows(), b.source.cols());
   const double inv_v = 1.0 / g.volume();
-  for (const auto& light : direct.lights) add_first_scattering(ctx, light, nb, band, s, b.source);
+  for (std::size_t i = 0; i < direct.lights.size(); ++i)
+    add_first_scattering(ctx, direct.lights[i], nb, band, s,
+                         i < set.veiled.size() && set.veiled[i] ? veiled : b.source);
+  b.source += veiled;
   for (std::size_t v = 0; v < g.count(); ++v) {
     const double q = direct.object_reflected[v * nb + band];
     if (q > 0.0)
@@ -281,12 +286,7 @@ class BandSolver {
       if (set.vehicle) {
         stored -= b_.source;
       } else {
-        for (std::size_t i = 0; i < set.veiled.size(); ++i)
-          if (set.veiled[i]) {
-            first_.setZero(stored.rows(), stored.cols());
-            add_first_scattering(ctx_, set.direct.lights[i], nb, band_, setup_, first_);
-            stored -= first_;
-          }
+        stored -= veiled_;
       }
       if (set.vehicle) {
         out.vehicle_source.assign(stored.data(), stored.data() + stored.size());
@@ -319,7 +319,7 @@ class BandSolver {
   void solve_set(const LightSet& set, bool gmres, BandReport& rep) {
     const Grid& g = ctx_.grid;
     const int nb = set.direct.bands;
-    first_order(ctx_, set, band_, setup_, b_);
+    first_order(ctx_, set, band_, setup_, b_, veiled_);
     const double scale = std::max(b_.power(setup_), 1e-300);
     x_ = b_;
     tx_.resize(setup_);
@@ -511,7 +511,7 @@ class BandSolver {
   int band_ = 0;
   SweepSetup setup_;
   TransportState b_, x_, tx_, next_, diff_;
-  Eigen::MatrixXf first_;  // one veiled lamp's first scattering
+  Eigen::MatrixXf veiled_;  // the veiled lamps' share of b_'s source
   SweepResult result_;
 };
 
@@ -736,7 +736,8 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const std::string& scene_ya
     report.decisions.push_back(
         vol.world_split
             ? Decision{"world lamps",
-                       "a camera sees their first scattering at every angle of the phase function, which SH order " +
+                       "a camera sees their first scattering at every angle of the phase function, "
+                       "which SH order " +
                            std::to_string(ctx.settings.sh_order) + " truncates",
                        "frames compute it along each ray with the exact phase function; the volume "
                        "stores orders >= 2"}
