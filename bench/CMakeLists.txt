@@ -3,9 +3,15 @@ add_executable(solver_bench solver_bench.cpp)
 target_link_libraries(solver_bench PRIVATE murk::solver benchmark::benchmark murk::warnings)
 target_compile_definitions(solver_bench PRIVATE MURK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# The DOM against the Monte Carlo reference on the same view, and seeded random
+# scenes (docs/validation.md, docs/tradeoff.md).
+add_library(murk_bench_comparison STATIC frame_comparison.cpp random_scene.cpp)
+target_link_libraries(murk_bench_comparison PUBLIC murk::reference murk::render murk::lightfield murk::solver
+                      PRIVATE murk::warnings)
+
 # The speed-accuracy study (docs/tradeoff.md): a plain program.
 add_executable(tradeoff tradeoff.cpp)
-target_link_libraries(tradeoff PRIVATE murk::reference murk::render murk::lightfield murk::solver murk::warnings)
+target_link_libraries(tradeoff PRIVATE murk_bench_comparison murk::warnings)
 target_compile_definitions(tradeoff PRIVATE MURK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The service under load (docs/server.md): 8 streaming clients, bounded in time.
@@ -34,3 +40,7 @@ if(MURK_BUILD_TESTS)
            COMMAND validate --quality default --check 0.03
                    --problems DISORT1a,DISORT1b,DISORT1c,DISORT6b,DISORT6c,DISORT11a)
 endif()
+
+# The seeded random-scene campaign against the Monte Carlo reference.
+add_executable(accuracy accuracy.cpp)
+target_link_libraries(accuracy PRIVATE murk_bench_comparison murk::warnings)

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "murk/bench/frame_comparison.h"
 #include "murk/core/base/memory.h"
 #include "murk/core/lightfield/light_field.h"
 #include "murk/core/reference/light_tracer.h"
@@ -90,203 +91,11 @@ std::string variant(const std::string& yaml, int bands) {
   return scene::emit_yaml(n);
 }
 
-struct Reference {
-  reference::ReferenceFrame frame;  // a strip: the lattice pixels, then the cable pixels
-  int lattice_pixels = 0;
-  std::vector<Eigen::Vector3d> seabed_points;
-  std::vector<double> seabed_e, seabed_se;  // E_d and its standard error per point and band
-  double probe_seconds = 0.0;
-};
-
-template <class T>
-void put(std::ostream& out, const T& v) {
-  out.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void get(std::istream& in, T& v) {
-  in.read(reinterpret_cast<char*>(&v), sizeof v);
-}
-template <class T>
-void put_vector(std::ostream& out, const std::vector<T>& v) {
-  put(out, v.size());
-  out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
-}
-template <class T>
-void get_vector(std::istream& in, std::vector<T>& v) {
-  std::size_t n = 0;
-  get(in, n);
-  if (!in || n > (std::size_t(1) << 32)) {
-    in.setstate(std::ios::failbit);
-    return;
-  }
-  v.resize(n);
-  in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T)));
-}
-
-// Cached as raw values: the reference depends only on the scene, pose, pixels, bands and paths.
-bool load_cache(const std::string& path, Reference& r) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  auto& f = r.frame;
-  get(in, f.width), get(in, f.height), get(in, f.bands), get(in, f.paths_per_pixel), get(in, f.seconds);
-  get(in, r.lattice_pixels), get(in, r.probe_seconds);
-  get_vector(in, f.band_index), get_vector(in, f.pixels), get_vector(in, f.radiance), get_vector(in, f.stderr_);
-  get_vector(in, f.object), get_vector(in, r.seabed_e), get_vector(in, r.seabed_se);
-  return bool(in);
-}
-
-void save_cache(const std::string& path, const Reference& r) {
-  std::ofstream out(path, std::ios::binary);
-  const auto& f = r.frame;
-  put(out, f.width), put(out, f.height), put(out, f.bands), put(out, f.paths_per_pixel), put(out, f.seconds);
-  put(out, r.lattice_pixels), put(out, r.probe_seconds);
-  put_vector(out, f.band_index), put_vector(out, f.pixels), put_vector(out, f.radiance), put_vector(out, f.stderr_);
-  put_vector(out, f.object), put_vector(out, r.seabed_e), put_vector(out, r.seabed_se);
-}
-
-// A band quantity (band-integrated, like radiance per band) moved onto other
-// bands: per nm at the centres, linear in wavelength, times the new widths.
-std::vector<double> rebin(const spectral::Wavelengths& from, const std::vector<double>& v,
-                          const spectral::Wavelengths& to) {
-  std::vector<double> out(static_cast<std::size_t>(to.size()));
-  for (int k = 0; k < to.size(); ++k) {
-    const double x = to[k];
-    int i = 0;
-    while (i + 2 < from.size() && from[i + 1] < x) ++i;
-    const double d0 = v[std::size_t(i)] / from.width(i);
-    double d = d0;
-    if (from.size() > 1) {
-      const double d1 = v[std::size_t(i + 1)] / from.width(i + 1);
-      const double f = std::clamp((x - from[i]) / (from[i + 1] - from[i]), 0.0, 1.0);
-      d = d0 + f * (d1 - d0);
-    }
-    out[std::size_t(k)] = d * to.width(k);
-  }
-  return out;
-}
-
-// The reference's bands (a subset of the scene's) as their own Wavelengths:
-// rebin() reads only centres and widths.
-std::vector<double> on_reference_bands(const spectral::Wavelengths& dom_wl, const std::vector<double>& v,
-                                       const spectral::Wavelengths& ref_wl, const std::vector<int>& bands) {
-  const std::vector<double> all = rebin(dom_wl, v, ref_wl);
-  std::vector<double> out;
-  for (int b : bands) out.push_back(all[std::size_t(b)]);
-  return out;
-}
-
-struct Errors {
-  double frame = 0.0, frame_raw = 0.0, frame_bias = 0.0, seabed = 0.0, seabed_raw = 0.0, contrast = 0.0, contrast_ref = 0.0,
-         contrast_se = 0.0;
-};
-
-// Squared-error sums: the RMS over values of (DOM - reference) over the RMS
-// reference, less the reference's own variance (the reference is unbiased and
-// independent of the DOM, so E[(DOM - ref)^2] = (DOM - exact)^2 + se^2).
-struct ErrorSum {
-  double d2 = 0, s2 = 0, r2 = 0;
-  void add(double dom, double ref, double se) {
-    d2 += (dom - ref) * (dom - ref);
-    s2 += se * se;
-    r2 += ref * ref;
-  }
-  double corrected() const { return r2 > 0 ? std::sqrt(std::max(0.0, d2 - s2) / r2) : 0.0; }
-  double raw() const { return r2 > 0 ? std::sqrt(d2 / r2) : 0.0; }
-};
-
-Errors compare(const Reference& ref, const spectral::Wavelengths& ref_wl, const render::BandFrame& dom,
-               const spectral::Wavelengths& dom_wl, const std::vector<double>& dom_seabed, int cable) {
-  Errors e;
-  const auto& f = ref.frame;
-  const std::size_t nb = std::size_t(f.bands);
-  ErrorSum frame;
-  double bias_dom = 0.0, bias_ref = 0.0;
-  double cable_sum[2] = {0, 0}, bed_sum[2] = {0, 0}, cable_var = 0, bed_var = 0;
-  int cable_n = 0, bed_n = 0;
-  std::vector<double> l(static_cast<std::size_t>(dom.bands));
-  for (std::size_t i = 0; i < f.pixels.size(); ++i) {
-    const std::size_t px = std::size_t(f.pixels[i][1]) * std::size_t(dom.width) + std::size_t(f.pixels[i][0]);
-    for (std::size_t k = 0; k < l.size(); ++k) l[k] = dom.radiance[px * l.size() + k];
-    const auto lr = on_reference_bands(dom_wl, l, ref_wl, f.band_index);
-    double sd = 0, sr = 0, sv = 0;
-    for (std::size_t k = 0; k < nb; ++k) {
-      const double r = f.radiance[i * nb + k], se = f.stderr_[i * nb + k];
-      if (int(i) < ref.lattice_pixels) {
-        frame.add(lr[k], r, se);
-        bias_dom += lr[k];
-        bias_ref += r;
-      }
-      sd += lr[k];
-      sr += r;
-      sv += se * se;
-    }
-    if (f.object[i] == cable) {
-      cable_sum[0] += sd, cable_sum[1] += sr, cable_var += sv, ++cable_n;
-    } else if (f.object[i] < 0 && int(i) < ref.lattice_pixels) {
-      bed_sum[0] += sd, bed_sum[1] += sr, bed_var += sv, ++bed_n;
-    }
-  }
-  e.frame = frame.corrected();
-  e.frame_raw = frame.raw();
-  if (f.pixels.empty()) {  // no frame reference (--seabed-only): no frame figures
-    e.frame = e.frame_raw = e.contrast = std::numeric_limits<double>::quiet_NaN();
-  }
-  e.frame_bias = bias_ref > 0 ? bias_dom / bias_ref - 1.0 : 0.0;
-  // Cable-to-seabed contrast (band sums): 1 - L_cable / L_seabed, what a tracker sees.
-  if (cable_n > 0 && bed_n > 0) {
-    const double c_dom = 1.0 - (cable_sum[0] / cable_n) / (bed_sum[0] / bed_n);
-    const double lc = cable_sum[1] / cable_n, lb = bed_sum[1] / bed_n;
-    const double c_ref = 1.0 - lc / lb;
-    e.contrast_ref = c_ref;
-    e.contrast = std::abs(c_dom - c_ref) / std::abs(c_ref);
-    // The reference contrast's own standard error (first order), relative to it.
-    const double se_c = (lc / lb) * std::sqrt(cable_var / (cable_n * cable_n) / (lc * lc) + bed_var / (bed_n * bed_n) / (lb * lb));
-    e.contrast_se = se_c / std::abs(c_ref);
-  }
-  // Seabed irradiance RMSE over the points and bands, relative to the RMS reference.
-  ErrorSum bed;
-  const int ref_all = ref_wl.size();
-  const std::size_t points = ref.seabed_points.size();
-  const std::size_t dnb = std::size_t(dom.bands);
-  for (std::size_t p = 0; p < points; ++p) {
-    const std::vector<double> v(dom_seabed.begin() + std::ptrdiff_t(p * dnb),
-                                dom_seabed.begin() + std::ptrdiff_t((p + 1) * dnb));
-    const auto vr = rebin(dom_wl, v, ref_wl);
-    for (int k = 0; k < ref_all; ++k) {
-      const std::size_t i = p * std::size_t(ref_all) + std::size_t(k);
-      bed.add(vr[std::size_t(k)], ref.seabed_e[i], ref.seabed_se[i]);
-    }
-  }
-  e.seabed = bed.corrected();
-  e.seabed_raw = bed.raw();
-  return e;
-}
-
 struct Row {
   std::string scene, sweep, setting;
   double solve_s = 0, render_s = 0, memory_mib = 0;
-  Errors err;
+  bench::Errors err;
 };
-
-// A point 2 cm above the seabed near (x, y), moved in y until nothing (the
-// cable, a rock) lies within 15 cm of it: irradiance on the seabed, not
-// inside or beside an object.
-Eigen::Vector3d clear_seabed_point(const scene::ObjectSet& objects, double x, double y, double z0) {
-  Eigen::Vector3d p(x, y, z0 + 0.02);
-  for (int attempt = 0; attempt < 16; ++attempt) {
-    bool clear = true;
-    for (int i = -1; i <= 1 && clear; ++i)
-      for (int j = -1; j <= 1 && clear; ++j)
-        for (int k = 0; k <= 1 && clear; ++k) {
-          if (!i && !j && !k) continue;
-          const Eigen::Vector3d d = Eigen::Vector3d(i, j, k).normalized();
-          clear = !objects.intersect(p, d, 0.0, 0.15).has_value();
-        }
-    if (clear) return p;
-    p.y() += 0.1;
-  }
-  return p;
-}
 
 }  // namespace
 
@@ -362,26 +171,15 @@ int main(int argc, char** argv) {
     for (std::size_t o = 0; o < base.objects.size(); ++o)
       if (cable < 0 && std::holds_alternative<scene::CableDesc>(base.objects[o].shape)) cable = int(o);
     // The pixels: the lattice, then every 8th pixel (both ways) whose central ray ends on the cable.
-    Reference ref;
-    std::vector<std::array<int, 2>> pixels;
-    for (int y = kStep / 2; y < 240; y += kStep)
-      for (int x = kStep / 2; x < 320; x += kStep) pixels.push_back({x, y});
-    ref.lattice_pixels = static_cast<int>(pixels.size());
-    {
-      const Eigen::Matrix3d wv = pose.world_from_vehicle.toRotationMatrix();
-      const Eigen::Matrix3d wc = wv * render::vehicle_from_camera(mount);
-      const Eigen::Vector3d origin = pose.position + wv * mount.offset;
-      for (int y = 4; y < 240; y += 8)
-        for (int x = 4; x < 320; x += 8) {
-          const auto hit = objects.intersect(origin, wc * camera.ray(x + 0.5, y + 0.5), 1e-9, 1e3);
-          if (hit && int(hit->object) == cable) pixels.push_back({x, y});
-        }
-    }
+    const bench::View view{pose, camera, mount};
+    bench::Reference ref;
+    const std::vector<std::array<int, 2>> pixels =
+        bench::reference_pixels(view, objects, cable, kStep, ref.lattice_pixels);
     // E_d on a 3 x 3 grid of seabed points clear of objects.
     const Eigen::Vector3d lo = base.domain.min, size = base.domain.size();
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        ref.seabed_points.push_back(clear_seabed_point(objects, lo.x() + size.x() * (0.25 + 0.25 * i),
+        ref.seabed_points.push_back(bench::clear_seabed_point(objects, lo.x() + size.x() * (0.25 + 0.25 * i),
                                                        lo.y() + size.y() * (0.25 + 0.25 * j), lo.z()));
     const bool forward = forward_seabed || sc.forward_seabed;
     const double budget = reference_seconds * sc.reference_scale;
@@ -390,26 +188,13 @@ int main(int argc, char** argv) {
     if (forward) key += "_forward" + std::to_string(photons) + "_r10";
     if (seabed_only) key += "_seabed";
     const std::string cache = out_dir + "/cache/" + key + ".bin";
-    if (!load_cache(cache, ref)) {
+    if (!bench::load_cache(cache, ref)) {
       if (!seabed_only) {
-        // Two pilot passes time the paths (less the set-up, which both pay); the
-        // frame then gets the power of two that fills the budget.
         reference::FrameOptions fo;
         fo.bands = ref_bands;
         fo.pixels = pixels;
-        fo.seed = 99;
-        fo.paths_per_pixel = 1;
-        reference::reference_frame(base, pose, camera, mount, fo);  // first touches
-        fo.paths_per_pixel = 4;
-        const double t4 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
-        fo.paths_per_pixel = 20;
-        const double t20 = reference::reference_frame(base, pose, camera, mount, fo).seconds;
-        const double per_path = std::max(1e-6 * budget, (t20 - t4) / 16.0);
-        long long n = 16;
-        while (t4 + per_path * double(2 * n) <= budget && n < (1 << 24)) n *= 2;
-        fo.paths_per_pixel = int(n);
         fo.seed = 1;
-        ref.frame = reference::reference_frame(base, pose, camera, mount, fo);
+        ref.frame = bench::budgeted_reference_frame(base, view, fo, budget);
       }
       const auto t0 = Clock::now();
       if (forward) {
@@ -432,7 +217,7 @@ int main(int argc, char** argv) {
         }
       }
       ref.probe_seconds = since(t0);
-      save_cache(cache, ref);
+      bench::save_cache(cache, ref);
     }
     const double values = double(ref.frame.radiance.size());
     std::fprintf(stderr,
@@ -489,12 +274,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "    render thread ms: surfaces %.1f blur %.1f march %.1f veil %.1f interpolation %.1f\n",
                      1e3 * split.surfaces, 1e3 * split.blur, 1e3 * split.march, 1e3 * split.veil,
                      1e3 * split.interpolation);
-      std::vector<double> seabed;
+      bench::DomValues dom;
+      dom.frame = std::move(frame);
       for (const auto& p : ref.seabed_points) {
         const auto pr = field.probe(p, {}, 16);
-        seabed.insert(seabed.end(), pr.e_down.begin(), pr.e_down.end());
+        dom.seabed.insert(dom.seabed.end(), pr.e_down.begin(), pr.e_down.end());
       }
-      r.err = compare(ref, base.wavelengths, frame, s.wavelengths, seabed, cable);
+      r.err = bench::compare(ref, base.wavelengths, dom, s.wavelengths, cable);
       std::fprintf(stderr,
                    "  %-10s %-22s solve %7.2f s  render %6.3f s  frame %6.3f (raw %6.3f, bias %+6.3f)  seabed %6.3f "
                    "(raw %6.3f)  contrast %6.3f (ref %5.3f +- %.3f)\n",

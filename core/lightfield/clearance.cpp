@@ -35,6 +35,18 @@ Clearance::Clearance(const scene::SceneDesc& sc) {
   }
   if (segments.empty() && boxes.empty()) return;
   const Eigen::Vector2d lo = sc.domain.min.head<2>(), size = sc.domain.size().head<2>();
+  if (sc.domain.lateral == scene::LateralBoundary::periodic) {
+    // The objects repeat with the domain (scene::ObjectSet): the copies in the
+    // eight neighbouring cells are the nearest a point of the domain can have.
+    const std::size_t ns = segments.size(), nbox = boxes.size();
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j) {
+        if (!i && !j) continue;
+        const Eigen::Vector2d off(i * size.x(), j * size.y());
+        for (std::size_t k = 0; k < ns; ++k) segments.push_back({segments[k].a + off, segments[k].b + off, segments[k].r});
+        for (std::size_t k = 0; k < nbox; ++k) boxes.emplace_back(boxes[k].first + off, boxes[k].second + off);
+      }
+  }
   origin = lo;
   cell = std::max({0.05, size.x() / 1024.0, size.y() / 1024.0});
   per_cell = 1.0 / cell;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 #include <utility>
 #include <variant>
@@ -159,6 +160,19 @@ double LightField::unscaled_extinction(int band, const Eigen::Vector3d& p) const
 // ---------------------------------------------------------------------------
 // Geometry and transmittance.
 
+namespace {
+
+// A point of a periodic domain, moved into the box.
+Vec3 wrap_lateral(const LightField::Shared& s, Vec3 q) {
+  const Vec3 lo = s.grid.origin, ext = s.grid.extent();
+  for (int a = 0; a < 2; ++a)
+    if (a == 0 ? s.bounds.periodic_x : s.bounds.periodic_y)
+      q[a] = lo[a] + std::fmod(std::fmod(q[a] - lo[a], ext[a]) + ext[a], ext[a]);
+  return q;
+}
+
+}  // namespace
+
 RayStop LightField::trace(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const {
   const Shared& s = *shared_;
   const solver::Grid& g = s.grid;
@@ -182,6 +196,7 @@ RayStop LightField::trace(const Eigen::Vector3d& p, const Eigen::Vector3d& d) co
   }
   t = std::max(t, 0.0);
   const bool clear = stop.end == RayEnd::seabed && s.clearance.clear(p + t * d, -d);
+  const bool periodic = s.bounds.periodic_x || s.bounds.periodic_y;
   if (!s.objects.empty() && !clear)
     if (const auto hit = s.objects.intersect(p, d, 1e-9, t)) {
       t = hit->t;
@@ -190,7 +205,7 @@ RayStop LightField::trace(const Eigen::Vector3d& p, const Eigen::Vector3d& d) co
       stop.normal = hit->normal;
     }
   stop.t = t;
-  stop.point = p + t * d;
+  stop.point = periodic ? wrap_lateral(s, p + t * d) : Vec3(p + t * d);
   return stop;
 }
 

@@ -383,6 +383,8 @@ void each_beam(const LightField::Shared& s, const LightField::Pose& pose, const 
   const double top = s.grid.origin.z() + s.grid.extent().z();
   for (const auto& sun : pose.suns) {
     const double len = std::max(0.0, (top - p.z()) / -sun.direction.z());
+    if (!scene::reaches_from_top(s.bounds, s.grid.origin, s.grid.origin + s.grid.extent(), p, sun.direction))
+      continue;
     if (!s.objects.empty() && !s.clearance.clear(p, -sun.direction) &&
         s.objects.intersect(p, -sun.direction, 1e-9, len).has_value())
       continue;

@@ -57,4 +57,15 @@ double sky_radiance_in_water(const scene::SceneDesc& scene, const Boundaries& b,
   return 0.0;
 }
 
+bool reaches_from_top(const Boundaries& b, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                      const Eigen::Vector3d& p, const Eigen::Vector3d& travel) {
+  if (!(travel.z() < 0.0)) return false;
+  // Where the path from p back along -travel meets the top.
+  const Eigen::Vector3d q = p + (hi.z() - p.z()) / -travel.z() * -travel;
+  const double eps = 1e-9 * (hi - lo).maxCoeff();
+  const bool in_x = b.periodic_x || (q.x() >= lo.x() - eps && q.x() <= hi.x() + eps);
+  const bool in_y = b.periodic_y || (q.y() >= lo.y() - eps && q.y() <= hi.y() + eps);
+  return in_x && in_y;
+}
+
 }  // namespace murk::scene

@@ -33,4 +33,12 @@ struct SunInWater {
 };
 SunInWater sun_in_water(const SunDesc& sun, const Boundaries& b);
 
+// Whether a beam entering through the top reaches p travelling along `travel`
+// (travel.z < 0): always across periodic sides; with open sides only if the
+// straight path up to the top stays inside the box [lo, hi], since light that
+// would come in through an open side never does (the solver's load and the
+// reference trace the sun from the top face).
+bool reaches_from_top(const Boundaries& b, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                      const Eigen::Vector3d& p, const Eigen::Vector3d& travel);
+
 }  // namespace murk::scene

@@ -38,6 +38,9 @@ std::vector<Vec3> cable_centreline(const CableDesc& c, int per_span) {
 
 ObjectSet::ObjectSet(const SceneDesc& scene) {
   const double seabed_z = scene.domain.min.z();
+  periodic_ = scene.domain.lateral == LateralBoundary::periodic;
+  origin_ = scene.domain.min;
+  period_ = scene.domain.size();
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const auto& obj = scene.objects[o];
     if (const auto* c = std::get_if<CableDesc>(&obj.shape)) {
@@ -82,6 +85,57 @@ ObjectSet::ObjectSet(const SceneDesc& scene) {
       spheres_.push_back({r->center, r->radius_m, o});
     }
   }
+  z_lo_ = std::numeric_limits<double>::infinity();
+  z_hi_ = -z_lo_;
+  for (const auto& c : chains_) z_lo_ = std::min(z_lo_, c.lo.z()), z_hi_ = std::max(z_hi_, c.hi.z());
+  for (const auto& b : boxes_) z_lo_ = std::min(z_lo_, b.lo.z()), z_hi_ = std::max(z_hi_, b.hi.z());
+  for (const auto& sp : spheres_) z_lo_ = std::min(z_lo_, sp.c.z() - sp.r), z_hi_ = std::max(z_hi_, sp.c.z() + sp.r);
+}
+
+std::optional<Hit> ObjectSet::intersect(const Vec3& p, const Vec3& d, double t_min, double t_max) const {
+  return periodic_ ? intersect_copies(p, d, t_min, t_max) : intersect_once(p, d, t_min, t_max);
+}
+
+// The copies are visited cell by cell in the order the ray enters them (each
+// cell tests the objects moved by its offset), over the part of the ray
+// within the objects' heights, until the nearest hit lies before the next cell.
+std::optional<Hit> ObjectSet::intersect_copies(const Vec3& p, const Vec3& d, double t_min, double t_max) const {
+  if (empty()) return std::nullopt;
+  double lo = t_min, hi = t_max;
+  if (std::abs(d.z()) > 1e-300) {
+    double ta = (z_lo_ - p.z()) / d.z(), tb = (z_hi_ - p.z()) / d.z();
+    if (ta > tb) std::swap(ta, tb);
+    lo = std::max(lo, ta);
+    hi = std::min(hi, tb);
+  } else if (p.z() < z_lo_ || p.z() > z_hi_) {
+    return std::nullopt;
+  }
+  if (!(lo <= hi)) return std::nullopt;
+  const Vec3 start = p + std::max(lo, 0.0) * d;
+  int cell[2], step[2];
+  double next[2], delta[2];
+  for (int a = 0; a < 2; ++a) {
+    cell[a] = static_cast<int>(std::floor((start[a] - origin_[a]) / period_[a]));
+    step[a] = d[a] > 0.0 ? 1 : -1;
+    const bool moves = std::abs(d[a]) > 1e-12;
+    const double edge = origin_[a] + period_[a] * (cell[a] + (d[a] > 0.0 ? 1 : 0));
+    next[a] = moves ? std::max(lo, 0.0) + (edge - start[a]) / d[a] : std::numeric_limits<double>::infinity();
+    delta[a] = moves ? period_[a] / std::abs(d[a]) : std::numeric_limits<double>::infinity();
+  }
+  std::optional<Hit> best;
+  double t_enter = lo;
+  // A ray that grazes the objects' heights over many cells: the first 256 are
+  // far beyond what any water lets a camera or a beam see.
+  for (int visited = 0; visited < 256 && t_enter <= hi && (!best || best->t > t_enter); ++visited) {
+    const Vec3 offset(period_.x() * cell[0], period_.y() * cell[1], 0.0);
+    if (auto h = intersect_once(p - offset, d, t_min, t_max); h && (!best || h->t < best->t)) best = h;
+    const int a = next[0] < next[1] ? 0 : 1;
+    if (!std::isfinite(next[a])) break;
+    t_enter = next[a];
+    next[a] += delta[a];
+    cell[a] += step[a];
+  }
+  return best;
 }
 
 namespace {
@@ -98,7 +152,7 @@ std::optional<double> sphere_t(const Vec3& p, const Vec3& d, const Vec3& c, doub
 }
 }  // namespace
 
-std::optional<Hit> ObjectSet::intersect(const Vec3& p, const Vec3& d, double t_min, double t_max) const {
+std::optional<Hit> ObjectSet::intersect_once(const Vec3& p, const Vec3& d, double t_min, double t_max) const {
   std::optional<Hit> best;
   auto take = [&](double t, std::size_t object, const Vec3& normal) {
     if (t > t_min && t < t_max && (!best || t < best->t)) best = Hit{t, object, normal};

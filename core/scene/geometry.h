@@ -19,16 +19,24 @@ struct Hit {
   Vec3 normal = Vec3::UnitZ();
 };
 
-// Object shapes ready for intersection.
+// Object shapes ready for intersection. With periodic sides the objects
+// repeat with the domain, and a ray meets their copies wherever it goes.
 class ObjectSet {
  public:
   explicit ObjectSet(const SceneDesc& scene);
   bool empty() const { return capsules_.empty() && boxes_.empty() && spheres_.empty(); }
-  // The nearest hit with t in (t_min, t_max), if any. d is a unit vector.
+  // The nearest hit with t in (t_min, t_max), if any, copies included. d is a unit vector.
   std::optional<Hit> intersect(const Vec3& p, const Vec3& d, double t_min, double t_max) const;
   const BandVector& albedo(std::size_t object) const { return albedo_[object]; }
 
  private:
+  // The objects as given, without their copies.
+  std::optional<Hit> intersect_once(const Vec3& p, const Vec3& d, double t_min, double t_max) const;
+  std::optional<Hit> intersect_copies(const Vec3& p, const Vec3& d, double t_min, double t_max) const;
+  bool periodic_ = false;
+  Vec3 origin_ = Vec3::Zero(), period_ = Vec3::Ones();  // the domain's corner and size
+  double z_lo_ = 0.0, z_hi_ = 0.0;                      // every object lies between these heights
+
   struct Capsule { Vec3 a, b; double r; std::size_t object; Vec3 mid; double rb2; };  // with its bounding sphere
   // A run of a cable's capsules with their bounding box, so most rays skip them at once.
   struct Chain { std::size_t first = 0, count = 0; Vec3 lo, hi; };

@@ -283,6 +283,7 @@ std::vector<DirectBeam> direct_beams_at(const scene::SceneDesc& scene, const Gri
       const scene::SunInWater sw = scene::sun_in_water(*sun, b);
       const double top = g.origin.z() + g.extent().z();
       const double len = (top - p.z()) / -sw.direction.z();
+      if (!scene::reaches_from_top(b, g.origin, g.origin + g.extent(), p, sw.direction)) continue;
       transmittance(p, -sw.direction, len, true, t);
       DirectBeam beam{sw.direction, std::vector<double>(static_cast<std::size_t>(nb))};
       // Horizontal irradiance is kept through the surface (times T); on a plane

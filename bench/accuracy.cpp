@@ -1,0 +1,280 @@
+// accuracy: the seeded random-scene campaign (docs/validation.md). Each seed
+// draws a scene (bench/random_scene.h) across the ranges a user's scene may
+// take; murk's DOM at each preset is measured against the Monte Carlo
+// reference of the same frame, seabed and mid-water probe, the errors
+// corrected for the reference's own noise.
+//   accuracy [--seeds FIRST-LAST] [--quality fast,default,high] [--solver "KEY: VALUE, ..."]
+//            [--reference-seconds S] [--probe-paths N] [--out DIR] [--check FRAME,IRRADIANCE] [--print]
+// --print: the seeds' scene texts (to reproduce one with murk solve / reference).
+// --solver: overrides beside each preset (refinement studies). References are
+// cached in DIR/cache: they depend only on the scene.
+// --check: exit 1 when a scene's frame or irradiance error is above the given
+// limits (relative), for the fast subset in the test command.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "murk/bench/frame_comparison.h"
+#include "murk/bench/random_scene.h"
+#include "murk/core/base/memory.h"
+#include "murk/core/lightfield/light_field.h"
+#include "murk/core/reference/path_tracer.h"
+#include "murk/core/render/frame_maker.h"
+#include "murk/core/render/peak_blur.h"
+#include "murk/core/scene/scene_loader.h"
+
+using namespace murk;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+struct Options {
+  std::uint64_t first = 1, last = 10;
+  std::vector<std::string> qualities = {"fast", "default", "high"};
+  std::string overrides;
+  double reference_seconds = 8.0;
+  long long probe_paths = 20000;
+  std::string out_dir = "accuracy_out";
+  double check_frame = 0.0, check_irradiance = 0.0;
+  bool print_scenes = false;  // --print: write each seed's scene text and stop
+  // A reference noisier than this (relative standard error of its frame) does
+  // not judge the DOM: its scene is listed and left out of the figures.
+  double max_reference_stderr = 0.05;
+};
+
+constexpr int kReferenceBand = 1;  // 500 nm, the middle of the scene's three bands
+constexpr int kStep = 20;          // the reference's lattice: every 20th pixel, 16 x 12
+
+bench::Reference make_reference(const bench::RandomScene& rs, const scene::SceneDesc& s, const Options& o) {
+  bench::Reference ref;
+  const std::string cache = o.out_dir + "/cache/random_" + std::to_string(rs.seed) + "_" +
+                            std::to_string(int(o.reference_seconds)) + "s_" + std::to_string(o.probe_paths) + ".bin";
+  if (bench::load_cache(cache, ref)) {
+    ref.seabed_points.clear();
+    ref.probe_points.clear();
+  }
+  const scene::ObjectSet objects(s);
+  const Eigen::Vector3d lo = s.domain.min, size = s.domain.size();
+  const double cx = rs.view.pose.position.x(), cy = rs.view.pose.position.y();
+  // E_d on the seabed under the camera and 1 m to either side (within the domain).
+  for (double dx : {-1.0, 0.0, 1.0})
+    ref.seabed_points.push_back(bench::clear_seabed_point(
+        objects, std::clamp(cx + dx, lo.x() + 0.05 * size.x(), lo.x() + 0.95 * size.x()), cy + 0.4, lo.z()));
+  ref.probe_points.push_back(rs.probe_point);
+  if (!ref.frame.radiance.empty()) return ref;
+  reference::FrameOptions fo;
+  fo.bands = {kReferenceBand};
+  fo.pixels = bench::reference_pixels(rs.view, objects, 0, kStep, ref.lattice_pixels);
+  fo.seed = 1;
+  ref.frame = bench::budgeted_reference_frame(s, rs.view, fo, o.reference_seconds);
+  const auto t0 = Clock::now();
+  reference::ReferenceOptions po;
+  po.paths = o.probe_paths;
+  for (const auto& p : ref.seabed_points) {
+    const auto r = reference::reference_probe(s, p, {}, po);
+    ref.seabed_e.insert(ref.seabed_e.end(), r.e_down.mean.begin(), r.e_down.mean.end());
+    ref.seabed_se.insert(ref.seabed_se.end(), r.e_down.stderr_.begin(), r.e_down.stderr_.end());
+  }
+  for (const auto& p : ref.probe_points) {
+    const auto r = reference::reference_probe(s, p, {}, po);
+    for (const auto* e : {&r.e_down, &r.e_up}) {
+      ref.probe_e.insert(ref.probe_e.end(), e->mean.begin(), e->mean.end());
+      ref.probe_se.insert(ref.probe_se.end(), e->stderr_.begin(), e->stderr_.end());
+    }
+  }
+  ref.probe_seconds = since(t0);
+  bench::save_cache(cache, ref);
+  return ref;
+}
+
+struct Row {
+  std::uint64_t seed = 0;
+  std::string quality, summary, settings;
+  double solve_s = 0.0, reference_stderr = 0.0;
+  bench::Errors err;
+};
+
+Row measure(const bench::RandomScene& rs, const std::string& quality, const bench::Reference& ref,
+            const scene::SceneDesc& base, const Options& o) {
+  std::string yaml = rs.yaml;
+  yaml.replace(yaml.rfind("solver:"), std::string::npos,
+               "solver: {quality: " + quality + (o.overrides.empty() ? "" : ", " + o.overrides) + "}\n");
+  const scene::SceneDesc s = scene::load_scene_string(yaml, "random");
+  const solver::SolverSettings st = solver::resolve_settings(s);
+  Row r;
+  r.seed = rs.seed;
+  r.quality = quality;
+  r.summary = rs.summary;
+  const auto t0 = Clock::now();
+  const solver::SolvedVolume v = solver::solve(s, st);
+  r.solve_s = since(t0);
+  std::ostringstream set;
+  set << st.grid[0] << "x" << st.grid[1] << "x" << st.grid[2] << " " << v.quadrature << " SH" << st.sh_order;
+  r.settings = set.str();
+  const lightfield::LightField field(v);
+  const render::PixelRays rays(rs.view.camera);
+  const render::PeakBlur blur(v, render::pixels_per_radian(rays));
+  const render::RenderQuality q = render::render_quality(s.solver.quality);
+  render::RenderOptions options;
+  options.lattice_across = q.lattice_across;
+  options.surface_step = q.surface_step;
+  options.peak_blur = q.peak_blur ? &blur : nullptr;
+  bench::DomValues dom;
+  dom.frame = render::render_bands(field, rs.view.pose, rays, rs.view.mount, options, nullptr);
+  for (const auto& p : ref.seabed_points) {
+    const auto pr = field.probe(p, {}, 16);
+    dom.seabed.insert(dom.seabed.end(), pr.e_down.begin(), pr.e_down.end());
+  }
+  for (const auto& p : ref.probe_points) {
+    const auto pr = field.probe(p, {}, 16);
+    dom.probe.insert(dom.probe.end(), pr.e_down.begin(), pr.e_down.end());
+    dom.probe.insert(dom.probe.end(), pr.e_up.begin(), pr.e_up.end());
+  }
+  r.err = bench::compare(ref, base.wavelengths, dom, s.wavelengths, 0);
+  if (std::getenv("MURK_ACCURACY_PIXELS")) {
+    // Each lattice pixel: DOM / reference at the reference's band, and the reference's relative error.
+    for (int i = 0; i < ref.lattice_pixels; ++i) {
+      const auto [x, y] = ref.frame.pixels[std::size_t(i)];
+      const double d = dom.frame.radiance[(std::size_t(y) * std::size_t(dom.frame.width) + std::size_t(x)) *
+                                              std::size_t(dom.frame.bands) + kReferenceBand];
+      const double rv = ref.frame.radiance[std::size_t(i)];
+      std::fprintf(stderr, "%s%5.2f%s", i % 16 ? " " : "    ", rv > 0 ? d / rv : 0.0, i % 16 == 15 ? "\n" : "");
+    }
+  }
+  r.reference_stderr = ref.frame.relative_stderr();
+  return r;
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::erase_if(v, [](double x) { return !std::isfinite(x); });
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double i = p * double(v.size() - 1);
+  const std::size_t lo = std::size_t(std::floor(i)), hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (i - double(lo)) * (v[hi] - v[lo]);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool v = i + 1 < argc;
+    if (a == "--seeds" && v) {
+      const std::string s = argv[++i];
+      const auto dash = s.find('-');
+      o.first = std::stoull(s.substr(0, dash));
+      o.last = dash == std::string::npos ? o.first : std::stoull(s.substr(dash + 1));
+    } else if (a == "--quality" && v) o.qualities = split(argv[++i]);
+    else if (a == "--solver" && v) o.overrides = argv[++i];
+    else if (a == "--reference-seconds" && v) o.reference_seconds = std::atof(argv[++i]);
+    else if (a == "--probe-paths" && v) o.probe_paths = std::atoll(argv[++i]);
+    else if (a == "--out" && v) o.out_dir = argv[++i];
+    else if (a == "--print") o.print_scenes = true;
+    else if (a == "--check" && v) {
+      const auto l = split(argv[++i]);
+      o.check_frame = std::stod(l.at(0));
+      o.check_irradiance = std::stod(l.at(l.size() > 1 ? 1 : 0));
+    } else {
+      std::cerr << "usage: accuracy [--seeds FIRST-LAST] [--quality fast,default,high] [--solver \"K: V\"]\n"
+                   "                [--reference-seconds S] [--probe-paths N] [--out DIR] [--check FRAME,IRR] [--print]\n";
+      std::exit(2);
+    }
+  }
+  return o;
+}
+
+void write_summary(const std::vector<Row>& rows, const Options& o, std::ostream& md) {
+  md << "| preset | scenes | quantity | median | 95th percentile | worst | worst seed |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& q : o.qualities) {
+    for (const char* what : {"frame", "seabed E_d", "probe E_d, E_u"}) {
+      std::vector<double> v;
+      double worst = -1.0;
+      std::uint64_t worst_seed = 0;
+      for (const auto& r : rows) {
+        if (r.quality != q) continue;
+        const double e = what[0] == 'f' ? r.err.frame : what[0] == 's' ? r.err.seabed : r.err.probe;
+        v.push_back(e);
+        if (std::isfinite(e) && e > worst) worst = e, worst_seed = r.seed;
+      }
+      char line[256];
+      std::snprintf(line, sizeof line, "| %s | %zu | %s | %.1f %% | %.1f %% | %.1f %% | %llu |\n", q.c_str(), v.size(),
+                    what, 100 * percentile(v, 0.5), 100 * percentile(v, 0.95), 100 * worst,
+                    static_cast<unsigned long long>(worst_seed));
+      md << line;
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  murk::base::keep_freed_memory();
+  const Options o = parse(argc, argv);
+  std::filesystem::create_directories(o.out_dir + "/cache");
+  std::vector<Row> rows;
+  std::vector<std::uint64_t> left_out;
+  bool failed = false;
+  for (std::uint64_t seed = o.first; seed <= o.last; ++seed) {
+    const bench::RandomScene rs = bench::random_scene(seed, "default");
+    if (o.print_scenes) {
+      std::cout << "# seed " << seed << ": " << rs.summary << "\n" << rs.yaml << "---\n";
+      continue;
+    }
+    const scene::SceneDesc base = scene::load_scene_string(rs.yaml, "random");
+    const bench::Reference ref = make_reference(rs, base, o);
+    std::fprintf(stderr, "seed %llu: %s; reference s.e. %.3f\n", static_cast<unsigned long long>(seed),
+                 rs.summary.c_str(), ref.frame.relative_stderr());
+    if (ref.frame.relative_stderr() > o.max_reference_stderr) {
+      std::fprintf(stderr, "  left out: the reference's relative standard error is above %.2f\n",
+                   o.max_reference_stderr);
+      left_out.push_back(seed);
+      continue;
+    }
+    for (const auto& q : o.qualities) {
+      const Row r = measure(rs, q, ref, base, o);
+      std::fprintf(stderr, "  %-8s %-28s solve %7.2f s  frame %6.3f (raw %6.3f)  seabed %6.3f  probe %6.3f\n",
+                   q.c_str(), r.settings.c_str(), r.solve_s, r.err.frame, r.err.frame_raw, r.err.seabed, r.err.probe);
+      if (o.check_frame > 0 && (r.err.frame > o.check_frame || r.err.seabed > o.check_irradiance ||
+                                r.err.probe > o.check_irradiance)) {
+        std::fprintf(stderr, "  FAIL: seed %llu at %s above the limits (frame %.3f, irradiance %.3f)\n",
+                     static_cast<unsigned long long>(seed), q.c_str(), o.check_frame, o.check_irradiance);
+        failed = true;
+      }
+      rows.push_back(r);
+    }
+  }
+  std::ofstream csv(o.out_dir + "/accuracy.csv");
+  csv << "seed,quality,settings,solve_s,frame_error,frame_error_raw,frame_bias,seabed_error,probe_error,reference_"
+         "stderr,scene\n";
+  for (const auto& r : rows)
+    csv << r.seed << ',' << r.quality << ',' << r.settings << ',' << r.solve_s << ',' << r.err.frame << ','
+        << r.err.frame_raw << ',' << r.err.frame_bias << ',' << r.err.seabed << ',' << r.err.probe << ','
+        << r.reference_stderr << ",\"" << r.summary << "\"\n";
+  if (o.print_scenes) return 0;
+  std::ofstream md(o.out_dir + "/accuracy.md");
+  for (std::ostream* out : {static_cast<std::ostream*>(&md), static_cast<std::ostream*>(&std::cout)}) {
+    write_summary(rows, o, *out);
+    *out << "\nLeft out (reference too noisy): " << left_out.size() << " scene(s)";
+    for (auto s : left_out) *out << ' ' << s;
+    *out << "\n";
+  }
+  return failed ? 1 : 0;
+}
