@@ -10,3 +10,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
   add_subdirectory(service)
 endif()
 add_subdirectory(track)
+# The Python client package (generated stubs and murk_client, no C++).
+add_subdirectory(python)

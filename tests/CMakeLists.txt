@@ -11,7 +11,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(cli)
-foreach(dir server client)
+foreach(dir server client python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND (MURK_BUILD_CLIENT OR NOT dir STREQUAL "client"))
     add_subdirectory(${dir})
   endif()
