@@ -17,7 +17,9 @@ packages=(
   libssl-dev openssl   # TLS: test certificates for the server
   nlohmann-json3-dev   # ground-truth and report JSON (client/)
   clang-14 libclang-rt-14-dev  # libFuzzer for the request-conversion fuzz target
-  python3-matplotlib   # bench/tradeoff_plot.py: the error-against-time plot of docs/tradeoff.md
+  python3-matplotlib   # bench/tradeoff_plot.py: the error-against-time plot of docs/tradeoff.md; client/python/examples/plot_ed.py
+  python3-grpcio python3-protobuf python3-numpy  # the Python client, murk_client (client/python, docs/python.md)
+  python3-opencv python3-yaml  # murk_client's examples and tests
 )
 
 . "$(dirname "$0")/apt-packages.sh"

@@ -2,7 +2,7 @@
 # processes itself, each on a port it picks, with a temporary data folder.
 if(TARGET murk_python AND TARGET murk-server)
   set(env "PYTHONPATH=${MURK_PYTHON_TREE}" "MURK_SERVER=$<TARGET_FILE:murk-server>" "MURK_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
-          "OPENCV_IO_ENABLE_OPENEXR=1")
+          PYTHONDONTWRITEBYTECODE=1)  # nothing written into the source tree
   foreach(module test_codecs test_evaluation test_client)
     add_test(NAME python.${module} COMMAND ${MURK_PYTHON} -m unittest -v ${module}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
