@@ -1,26 +1,14 @@
 // Jerlov water types and Petzold's three natural waters, for murk.
 //
-// IMPORTANT: the Solonenko & Mobley (2015) IOP tables that were requested,
-//   M. G. Solonenko and C. D. Mobley, "Inherent optical properties of Jerlov
-//   water types," Applied Optics 54(17), 5392-5401 (2015),
-// (a(lambda) and b(lambda), 300-700 nm, plus the chlorophyll of each type)
-// could NOT be found in any reachable source, so no a/b arrays are given here
-// (none were invented).  JerlovRow is defined so that they can be added later
-// from the paper itself.  What IS given below, as the brief's fallback, is
-// Jerlov's own table of the diffuse attenuation coefficient K_d, which is an
-// apparent optical property (depends on the light field), NOT a or b.
+// Jerlov's own K_d (1976 edition) is an apparent optical property (it depends
+// on the light field), NOT a or b.  The published IOPs of the Jerlov types are
+// in solonenko_mobley_2015_tables.h and williamson_hollins_2022_tables.h; the
+// first edition's K_d in jerlov_1968_tables.h.
 #pragma once
 
 #include "pure_water_tables.h"
 
 namespace murk::optics::tables {
-
-// For the Solonenko & Mobley (2015) IOPs once transcribed from the paper.
-struct JerlovRow {
-    double nm;
-    double a;  // absorption [1/m]
-    double b;  // scattering [1/m]
-};
 
 // ---------------------------------------------------------------------------
 // Jerlov (1976) downward irradiance attenuation coefficient K_d(lambda) [1/m]
