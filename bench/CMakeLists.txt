@@ -34,3 +34,14 @@ if(MURK_BUILD_TESTS)
            COMMAND validate --quality default --check 0.03
                    --problems DISORT1a,DISORT1b,DISORT1c,DISORT6b,DISORT6c,DISORT11a)
 endif()
+
+# The Jerlov presets' K_d solved against Solonenko & Mobley's HydroLight and
+# Jerlov's tables (docs/water.md).
+add_executable(water_closure water_closure.cpp)
+target_link_libraries(water_closure PRIVATE murk::lightfield murk::solver murk::warnings)
+if(MURK_BUILD_TESTS)
+  # Two types, three wavelengths, S&M's sun: murk's DOM at high against
+  # HydroLight on the same IOPs. TOL_PLACEHOLDER
+  add_test(NAME bench.water_closure_fast
+           COMMAND water_closure --types 1C,5C --nm 450,500,550 --check TOL_VALUE)
+endif()

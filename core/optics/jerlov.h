@@ -1,20 +1,23 @@
 #pragma once
-// Named waters. Each is a bio-optical mix (bio_optical.h) whose constituents
-// are derived, when first used, from a published measurement:
-//  - jerlov_i ... jerlov_9c: least-squares fit (in log K_d, 400-700 nm) of the
-//    model's K_d to Jerlov's (1976) K_d table for that water type, with
-//    K_d = 1.0395 (a + b_b) for a zenith sun (Gordon 1989). This follows the
-//    method of Solonenko & Mobley 2015 (Appl. Opt. 54, 5392), whose own tables
-//    we could not obtain. Oceanic types fit chlorophyll and CDOM; coastal types
-//    also minerals.
-//  - clear_ocean, coastal, turbid_harbor: chlorophyll matched to Petzold's
-//    (1972) scattering b and CDOM to his absorption a, at 514 nm.
-// Particles scatter with Petzold's average-particle phase function.
+// Named waters (presets). Each is either published IOPs or a bio-optical mix:
+//  - jerlov_i ... jerlov_9c: the a(l) and b(l) Solonenko & Mobley (2015,
+//    Appl. Opt. 54, 5392) tabulate for the ten Jerlov types (published_iops.h).
+//  - jerlov_ib_measured ... jerlov_5c_measured: the a(l) and b(l) Williamson &
+//    Hollins (2022, Appl. Opt. 61, 9951) derive from measurements, for the six
+//    types they cover (IB, II, III, 1C, 3C, 5C).
+//    In both, b's pure-water share (the source's own water term) scatters with
+//    pure water's phase function and the rest with Petzold's average-particle
+//    function, the one Solonenko & Mobley's HydroLight runs used (Williamson &
+//    Hollins give none).
+//  - clear_ocean, coastal, turbid_harbor: a bio-optical mix (bio_optical.h),
+//    chlorophyll matched to Petzold's (1972) scattering b and CDOM to his
+//    absorption a, at 514 nm; particles scatter with Petzold's function.
 
 #include <string>
 #include <vector>
 
 #include "murk/core/optics/bio_optical.h"
+#include "murk/core/optics/published_iops.h"
 #include "murk/core/spectral/band_vector.h"
 
 namespace murk::optics {
@@ -22,7 +25,9 @@ namespace murk::optics {
 struct WaterPreset {
   std::string name;
   std::string source;
-  Constituents constituents;
+  std::string type;                     // Jerlov's label ("3C") of a Jerlov preset, else empty
+  const PublishedIops* iops = nullptr;  // set: the preset is these published IOPs
+  Constituents constituents;            // otherwise: this bio-optical mix
 };
 
 // All presets, derived on first use.
@@ -30,10 +35,7 @@ const std::vector<WaterPreset>& water_presets();
 // nullptr when unknown.
 const WaterPreset* find_water_preset(const std::string& name);
 
-// Diffuse attenuation of downwelling irradiance for a zenith sun, Gordon (1989).
-double gordon_kd(double a, double bb);
-
-// The K_d(lambda) table that defines a Jerlov type (empty for other presets).
+// Jerlov's (1976) K_d(lambda) table of a Jerlov preset's type (empty for other presets).
 spectral::SpectralTable jerlov_kd_table(const std::string& preset);
 
 // The wavelength (nm) and (a, b) of Petzold's measurement behind a Petzold preset.

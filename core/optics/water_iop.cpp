@@ -28,9 +28,11 @@ PhaseFunction make_phase(const PhaseDesc& d) {
 }
 
 const std::vector<std::string>& water_preset_names() {
-  static const std::vector<std::string> names = {
-      "jerlov_i",  "jerlov_ia", "jerlov_ib", "jerlov_ii", "jerlov_iii",  "jerlov_1c", "jerlov_3c",
-      "jerlov_5c", "jerlov_7c", "jerlov_9c", "clear_ocean", "coastal", "turbid_harbor"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const auto& p : water_presets()) v.push_back(p.name);
+    return v;
+  }();
   return names;
 }
 
@@ -77,6 +79,28 @@ WaterIop from_constituents(const Constituents& c, const PhaseFunction& particle_
   return w;
 }
 
+// Published total a and b: the source's water term scatters like pure water,
+// the rest like Petzold's average particle (jerlov.h says why).
+WaterIop from_published(const PublishedIops& p, const Wavelengths& wl, std::string description) {
+  WaterIop w;
+  w.wavelengths = wl;
+  w.sigma_a = BandVector(wl.size(), 0.0);
+  w.sigma_s = BandVector(wl.size(), 0.0);
+  w.description = std::move(description);
+  const PhaseFunction water_phase = PhaseFunction::pure_water();
+  const PhaseFunction particle_phase = PhaseFunction::petzold();
+  for (int b = 0; b < wl.size(); ++b) {
+    w.sigma_a[b] = absorption_at(p, wl[b]).value;
+    w.sigma_s[b] = scattering_at(p, wl[b]).value;
+    const double b_water = std::min(w.sigma_s[b], water_scattering_at(p, wl[b]));
+    const double b_particles = w.sigma_s[b] - b_water;
+    w.phase.push_back(b_particles > 0.0
+                          ? PhaseFunction::mixture({{b_water, water_phase}, {b_particles, particle_phase}})
+                          : water_phase);
+  }
+  return w;
+}
+
 std::string describe(const Constituents& c) {
   return "chlorophyll " + std::to_string(c.chlorophyll_mg_m3) + " mg/m3, CDOM a440 " +
          std::to_string(c.cdom_a440) + " 1/m, minerals " + std::to_string(c.minerals_g_m3) +
@@ -89,6 +113,7 @@ WaterIop make_water_iop(const WaterDesc& d, const Wavelengths& wl) {
     case WaterKind::preset: {
       const WaterPreset* p = find_water_preset(d.preset);
       if (!p) throw std::invalid_argument("unknown water preset " + d.preset);
+      if (p->iops) return from_published(*p->iops, wl, p->name + ": " + p->source);
       return from_constituents(p->constituents, PhaseFunction::petzold(), wl,
                                p->name + ": " + describe(p->constituents) + " (" + p->source +
                                    ")");

@@ -68,7 +68,8 @@ struct WaterDesc {
   }
 };
 
-// Names of the presets: the Jerlov types and clear_ocean / coastal / turbid_harbor.
+// Names of the presets (jerlov.h): the Jerlov types from Solonenko & Mobley (2015),
+// the measured ones from Williamson & Hollins (2022) and Petzold's three waters.
 const std::vector<std::string>& water_preset_names();
 bool is_water_preset(const std::string& name);
 
