@@ -41,7 +41,10 @@ add_executable(water_closure water_closure.cpp)
 target_link_libraries(water_closure PRIVATE murk::lightfield murk::solver murk::warnings)
 if(MURK_BUILD_TESTS)
   # Two types, three wavelengths, S&M's sun: murk's DOM at high against
-  # HydroLight on the same IOPs. TOL_PLACEHOLDER
+  # HydroLight on the same IOPs, to 8 %: the full table (docs/water.md) has
+  # 1C-5C within -2.8 / +8.6 % under that sun, and HydroLight's sun and sky are
+  # not stated, so a tighter bar would test a guess at them, not the solver.
+  # Water with Jerlov's own K_d (1C at 450 nm: 0.25 against 0.162) fails it.
   add_test(NAME bench.water_closure_fast
-           COMMAND water_closure --types 1C,5C --nm 450,500,550 --check TOL_VALUE)
+           COMMAND water_closure --types 1C,5C --nm 450,500,550 --check 0.08)
 endif()

@@ -11,7 +11,9 @@
 // mu_w: 15 deg for the oceanic types, 45 deg for the coastal ones) through a
 // flat surface. Writes a Markdown table and a CSV (docs/water.md).
 //   water_closure [--types I,1C,...] [--nm 450,550,...] [--quality high]
-//                 [--md OUT.md] [--csv OUT.csv] [--check TOL]
+//                 [--sun DEG] [--md OUT.md] [--csv OUT.csv] [--check TOL]
+// --sun DEG: the second sun at DEG from the zenith for every type (a study of
+// the sun's angle) instead of S&M's 15 / 45 deg.
 // --check TOL: exit 1 unless murk's K_d under S&M's sun is within TOL
 // (relative) of HydroLight's at every compared point.
 
@@ -43,6 +45,7 @@ constexpr double kDepth = 20.0;  // m: the slab; probes reach 10 m, the open bot
 constexpr double kSide = 2.5;    // m: periodic sides
 constexpr double kFitTop = 1.0, kFitBottom = 10.0, kFitStep = 0.5;  // m: the K_d fit's depths
 constexpr double kOceanicSunDeg = 15.0, kCoastalSunDeg = 45.0;      // S&M's mu_w = 0.98 and 0.85
+double g_sun_override = -1.0;                                        // --sun
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -98,7 +101,8 @@ std::string scene_yaml(const std::string& type, const std::vector<double>& nm, b
   y << "]}\ndomain: {size: [" << kSide << ", " << kSide << ", " << kDepth
     << "], lateral: periodic, bottom: open, top: " << (surface_sun ? "water_surface" : "open") << "}\n"
     << "water: {preset: " << preset_of(type) << "}\n"
-    << "lights: [{type: sun, zenith_deg: " << (surface_sun ? (coastal(type) ? kCoastalSunDeg : kOceanicSunDeg) : 0.0)
+    << "lights: [{type: sun, zenith_deg: "
+    << (!surface_sun ? 0.0 : g_sun_override >= 0.0 ? g_sun_override : coastal(type) ? kCoastalSunDeg : kOceanicSunDeg)
     << ", azimuth_deg: 0}]\nsolver: {quality: " << quality << "}\n";
   return y.str();
 }
@@ -171,6 +175,7 @@ int main(int argc, char** argv) {
       nm.clear();
       for (const auto& s : split(v, ',')) nm.push_back(std::stod(s));
     } else if (a == "--quality") quality = v;
+    else if (a == "--sun") g_sun_override = std::stod(v);
     else if (a == "--md") md = v;
     else if (a == "--csv") csv = v;
     else if (a == "--check") check = std::stod(v);

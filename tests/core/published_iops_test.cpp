@@ -81,7 +81,8 @@ TEST(PublishedIops, EveryTableHoldsItsOwnWaterTermAndPureWater) {
   // b's water share must fit inside b (the particles' share is b - b_w >= 0),
   // and a total a cannot fall below pure water by more than the sources'
   // different pure-water spectra (S&M average three, W&H use Buiteveld 1994;
-  // murk's is Pope & Fry): 6 % covers the largest gap seen, type I at 550 nm.
+  // murk's is Pope & Fry, whose 0.624 at 700 nm is 7 % above S&M's total a of
+  // the clearest types there): 10 % bounds that gap.
   for (IopSource s : {IopSource::solonenko_mobley_2015, IopSource::williamson_hollins_2022})
     for (const auto& type : published_types(s)) {
       const PublishedIops* p = published_iops(s, type);
@@ -89,7 +90,7 @@ TEST(PublishedIops, EveryTableHoldsItsOwnWaterTermAndPureWater) {
       for (std::size_t i = 0; i < p->b.nm.size(); ++i) {
         EXPECT_LE(water_scattering_at(*p, p->b.nm[i]), p->b.value[i] * 1.001) << type << " at " << p->b.nm[i];
         if (p->a.nm[i] >= 400.0) {
-          EXPECT_GT(p->a.value[i], 0.94 * pure_water_absorption(p->a.nm[i])) << type << " at " << p->a.nm[i];
+          EXPECT_GT(p->a.value[i], 0.90 * pure_water_absorption(p->a.nm[i])) << type << " at " << p->a.nm[i];
         }
         EXPECT_FALSE(std::isnan(p->a.value[i])) << type << " at " << p->a.nm[i];
       }
@@ -108,16 +109,19 @@ TEST(PublishedIops, CorruptRowsSayWhatStandsInstead) {
 
 TEST(PublishedIops, BeyondTheTableTheWaterFollowsItsOwnLaw) {
   // Past 700 nm pure water's absorption climbs steeply; holding a at its 700 nm
-  // value would make red bands too clear.
-  const PublishedIops* p = published_iops(IopSource::solonenko_mobley_2015, "IB");
+  // value would make red bands too clear. 9C: a(700) = 0.651, b(700) = 2.07.
+  const PublishedIops* p = published_iops(IopSource::solonenko_mobley_2015, "9C");
   ASSERT_NE(p, nullptr);
   const IopValue a750 = absorption_at(*p, 750.0);
-  EXPECT_GT(a750.value, pure_water_absorption(750.0));
-  EXPECT_NEAR(a750.value - pure_water_absorption(750.0), 0.582 - pure_water_absorption(700.0), 1e-9);
+  EXPECT_NEAR(a750.value - pure_water_absorption(750.0), 0.651 - pure_water_absorption(700.0), 1e-9);
+  EXPECT_GT(a750.value, 3.0 * 0.651);
   EXPECT_FALSE(a750.note.empty());
   const double b750 = scattering_at(*p, 750.0).value;
-  EXPECT_LT(b750, 0.042);  // the water term falls with wavelength, the particles' share is held
-  EXPECT_GT(b750, 0.042 - water_scattering_at(*p, 700.0));
+  EXPECT_NEAR(b750, 2.07 - water_scattering_at(*p, 700.0) + water_scattering_at(*p, 750.0), 1e-9);
+  // Where a source's a falls below murk's pure water (type I at 700 nm: 0.582
+  // against Pope & Fry's 0.624), nothing negative is carried on.
+  const PublishedIops* clear = published_iops(IopSource::solonenko_mobley_2015, "I");
+  EXPECT_NEAR(absorption_at(*clear, 750.0).value, pure_water_absorption(750.0), 1e-12);
 }
 
 TEST(PublishedIops, ParticlesScatterLikePetzoldsAverageParticle) {
