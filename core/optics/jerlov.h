@@ -22,6 +22,11 @@
 
 namespace murk::optics {
 
+// Bumped when what a preset name means changes (2: the Jerlov types became
+// published IOPs, issue 17). Content ids hash it, so a volume solved with the
+// old meaning is not served for the new.
+inline constexpr int kWaterPresetsRevision = 2;
+
 struct WaterPreset {
   std::string name;
   std::string source;

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "murk/core/base/hash.h"
+#include "murk/core/optics/jerlov.h"
 #include "murk/core/image/image_io.h"
 #include "murk/core/render/renderer.h"
 #include "murk/core/scene/scene_archive.h"
@@ -131,9 +132,11 @@ VolumeSpec volume_spec(const v1::CreateVolumeRequest& request, const Limits& lim
 
 // The volume format version is hashed too: a solver that writes another
 // format (and may solve the same scene differently) gets new ids, instead of
-// serving volumes of the old format it cannot read.
+// serving volumes of the old format it cannot read. Likewise the water
+// presets' revision: the archive keeps a preset's name, not its values.
 std::string content_id(const scene::SceneDesc& scene) {
-  const std::string keyed = scene::encode_scene(scene) + "volume format " + std::to_string(solver::kVolumeFormatVersion);
+  const std::string keyed = scene::encode_scene(scene) + "volume format " + std::to_string(solver::kVolumeFormatVersion) +
+                            " water presets " + std::to_string(optics::kWaterPresetsRevision);
   return base::hex16(base::fnv1a64(keyed));
 }
 
