@@ -2,6 +2,8 @@ add_library(murk_scene
   scene_desc.cpp
   scene_loader.cpp
   geometry.cpp
+  cable_route.cpp
+  cable_loader.cpp
   boundaries.cpp
   render_loader.cpp
   map_reader.cpp

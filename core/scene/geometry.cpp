@@ -1,5 +1,7 @@
 #include "murk/core/scene/geometry.h"
 
+#include "murk/core/scene/cable_route.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <algorithm>
@@ -42,9 +44,8 @@ ObjectSet::ObjectSet(const SceneDesc& scene) {
     const auto& obj = scene.objects[o];
     if (const auto* c = std::get_if<CableDesc>(&obj.shape)) {
       albedo_.push_back(c->albedo);
-      const auto line = cable_centreline(*c);
-      // A buried cable sinks so its top is burial_m below the seabed.
-      const double sink = c->burial_m > 0.0 ? c->burial_m + 2.0 * c->radius_m : 0.0;
+      // The cable sinks along its burial profile (cable_route.h).
+      const CableRoute route = cable_route(*c);
       // Runs of a few capsules share a bounding box, so a ray near one part of
       // the cable tests only that part's capsules.
       constexpr std::size_t kRun = 4;
@@ -59,10 +60,8 @@ ObjectSet::ObjectSet(const SceneDesc& scene) {
         if (chain.count > 0) chains_.push_back(chain);
       };
       start();
-      for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-        Vec3 a = line[k], b = line[k + 1];
-        a.z() -= sink;
-        b.z() -= sink;
+      for (std::size_t k = 0; k + 1 < route.points.size(); ++k) {
+        const Vec3 a = route.sunk(k), b = route.sunk(k + 1);
         if (std::max(a.z(), b.z()) + c->radius_m <= seabed_z) continue;  // wholly buried
         const double rb = 0.5 * (b - a).norm() + c->radius_m;
         capsules_.push_back({a, b, c->radius_m, o, 0.5 * (a + b), rb * rb});

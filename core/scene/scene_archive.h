@@ -15,7 +15,7 @@
 namespace murk::scene {
 
 // Bumped when the encoding or a struct's fields change.
-inline constexpr std::uint32_t kSceneArchiveVersion = 1;
+inline constexpr std::uint32_t kSceneArchiveVersion = 2;  // 2: cables carry a burial profile
 
 std::string encode_scene(const SceneDesc& scene);
 // Throws std::runtime_error on bytes that are not an encoded scene of this version.

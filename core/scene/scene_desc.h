@@ -116,6 +116,20 @@ struct SeabedDesc {
 
 enum class CurveKind { polyline, catmull_rom };
 
+// One point of a cable's burial profile: at arc length s_m along the
+// centreline (from its first point), the cable has sunk depth_m below where
+// its points put it: 0 lies as given, one radius half covered, two radii and
+// more hidden (its top depth_m - 2 r below). Linear between points, constant
+// beyond the ends.
+struct BurialPoint {
+  double s_m = 0.0, depth_m = 0.0;
+
+  template <class A, class Self>
+  static void fields(A& a, Self& s) {
+    a(s.s_m, s.depth_m);
+  }
+};
+
 struct CableDesc {
   std::string id;  // names the cable in ground truth and trajectories; unique in a scene ("" if not given)
   std::vector<Vec3> points;
@@ -123,10 +137,13 @@ struct CableDesc {
   double radius_m = 0.05;
   BandVector albedo;
   double burial_m = 0.0;  // depth of the cable's top below the seabed (0: lying on it)
+  // When not empty, replaces burial_m: strictly increasing s_m (a scene's
+  // `burial: [[s, d], ...]`, or its `sections`, which become one).
+  std::vector<BurialPoint> burial_profile;
 
   template <class A, class Self>
   static void fields(A& a, Self& s) {
-    a(s.id, s.points, s.curve, s.radius_m, s.albedo, s.burial_m);
+    a(s.id, s.points, s.curve, s.radius_m, s.albedo, s.burial_m, s.burial_profile);
   }
 };
 

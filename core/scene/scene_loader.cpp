@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "murk/core/optics/phase_function.h"
+#include "murk/core/scene/cable_loader.h"
+#include "murk/core/scene/cable_route.h"
 #include "murk/core/scene/tables/seabed_tables.h"
 #include "murk/core/scene/map_reader.h"
 
@@ -41,6 +43,7 @@ constexpr Range kSpectralRadiance = Range::closed(0.0, 1e3);      // W m^-2 sr^-
 constexpr Range kConcentration = Range::closed(0.0, 1e5);         // mg/m^3 chlorophyll, g/m^3 minerals
 constexpr Range kCdomAbsorption = Range::closed(0.0, 1e3);        // 1/m at 440 nm
 constexpr Range kUnit = Range::closed(0.0, 1.0);                  // albedos
+constexpr std::size_t kMaxCables = 255;  // ground truth labels cables 1..255 in an 8-bit image
 
 // Everything one load needs: the bands and the error list.
 class Loader {
@@ -782,25 +785,6 @@ void Loader::objects(MapReader& top, SceneDesc& s) {
         else if (taken) d_.error(m.path("id"), "repeats \"" + *v + "\" (cable ids must differ)", line_of(m.get("id")));
         else c.id = *v;
       }
-      const Node pts = m.get("points");
-      if (!pts.defined()) {
-        m.missing("points");
-        ok = false;
-      } else if (!pts.is_sequence() || pts.size() < 2) {
-        d_.error(m.path("points"), "must be a list of at least 2 points [x, y, z]",
-                 line_of(pts));
-        ok = false;
-      } else {
-        for (std::size_t k = 0; k < pts.size(); ++k) {
-          const std::string pp = index_path(m.path("points"), k);
-          if (auto v = read_vec3(pts[k], pp, d_)) {
-            c.points.push_back(to_vec(*v));
-            inside_domain(c.points.back(), pp, line_of(pts[k]), s);
-          } else {
-            ok = false;
-          }
-        }
-      }
       if (auto v = m.choice("curve", {"polyline", "catmull_rom"}))
         c.curve = *v == "polyline" ? CurveKind::polyline : CurveKind::catmull_rom;
       if (auto v = m.number("radius", true)) {
@@ -809,8 +793,16 @@ void Loader::objects(MapReader& top, SceneDesc& s) {
         ok = false;
       }
       if (auto v = albedo(m, "albedo", true)) c.albedo = *v; else ok = false;
-      if (auto v = m.number("burial")) {
-        if (check_non_negative(*v, m.path("burial"), d_)) c.burial_m = *v; else ok = false;
+      // The line (points or sections) and its burial; sections need the
+      // curve and the radius read first.
+      if (!read_cable_line(m, c, [&](const Vec3& q, const std::string& path, int line) {
+            inside_domain(q, path, line, s);
+          }))
+        ok = false;
+      if (cable_objects(s).size() >= kMaxCables) {
+        d_.error(p, "is one cable too many: a scene holds at most " + std::to_string(kMaxCables) +
+                        " (ground truth labels them in 8 bits)", m.line());
+        ok = false;
       }
       obj.shape = c;
     } else if (type == "box") {
@@ -850,7 +842,7 @@ void Loader::objects(MapReader& top, SceneDesc& s) {
       else r.albedo = seabed_material_albedo("rock", wl_);
       obj.shape = r;
     } else {
-      for (const char* k : {"points", "curve", "radius", "albedo", "burial", "min", "max", "center"})
+      for (const char* k : {"points", "sections", "curve", "radius", "albedo", "burial", "min", "max", "center"})
         m.allow(k);
     }
     m.finish();

@@ -95,7 +95,13 @@ Node fields_map(const Message& m, const std::string& path) {
     if (const auto* oneof = f->containing_oneof(); oneof && oneof->name() == "kind") {
       // The file's `type: cable` with the cable's fields beside it.
       n.set("type", Node::scalar(f->name()));
-      const Node fields = fields_map(m.GetReflection()->GetMessage(m, f), path);
+      Node fields = fields_map(m.GetReflection()->GetMessage(m, f), path);
+      if (const Node profile = fields["burial_profile"]; profile.defined()) {
+        // The file's one `burial` key holds a number or a cable's profile.
+        if (fields["burial"].defined()) invalid(path + ".burial_profile", "give burial or burial_profile, not both");
+        fields.set("burial", profile);
+        fields.remove("burial_profile");
+      }
       for (const auto& e : fields.entries()) n.set(e.key, e.value);
       continue;
     }
@@ -143,7 +149,7 @@ const FieldDescriptor* chosen(const Message& m) {
 // count or three and its directions S<N> or {polar, azimuthal}.
 Node message_node(const Message& m, const std::string& path) {
   const std::string& type = m.GetDescriptor()->name();
-  if (type == "Vec3" || type == "Point2") {
+  if (type == "Vec3" || type == "Point2" || type == "BurialPoint") {
     Node n = Node::sequence();
     for (int k = 0; k < m.GetDescriptor()->field_count(); ++k)
       n.push_back(field_node(m, m.GetDescriptor()->field(k), -1, path));
@@ -163,6 +169,7 @@ Node message_node(const Message& m, const std::string& path) {
   }
   Node n = fields_map(m, path);
   if (type == "Ripples") n.set("type", Node::scalar("ripples"));
+
   if (type == "SolverOptions") {
     const Node grid = n["grid"];
     if (grid.defined() && grid.size() == 1) n.set("grid", grid[0]);
