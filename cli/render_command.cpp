@@ -7,39 +7,11 @@
 #include "murk/cli/commands.h"
 #include "murk/core/image/image_io.h"
 #include "murk/core/render/frame_maker.h"
+#include "murk/core/render/truth_file.h"
 #include "murk/core/solver/volume_file.h"
 #include "murk/core/spectral/sensor.h"
 
 namespace murk::cli {
-
-namespace {
-void write_truth(const std::string& path, const render::GroundTruth& t) {
-  std::ofstream os(path);
-  os.precision(9);
-  const auto& k = t.intrinsics;
-  const auto& q = t.world_from_camera;
-  const auto& v = t.pose.world_from_vehicle;
-  os << "{\n  \"index\": " << t.index << ",\n  \"t\": " << t.pose.t << ",\n"
-     << "  \"vehicle\": {\"position\": [" << t.pose.position.x() << ", " << t.pose.position.y() << ", "
-     << t.pose.position.z() << "], \"world_from_vehicle_wxyz\": [" << v.w() << ", " << v.x() << ", " << v.y() << ", "
-     << v.z() << "]},\n"
-     << "  \"camera\": {\"position\": [" << t.camera_position.x() << ", " << t.camera_position.y() << ", "
-     << t.camera_position.z() << "], \"world_from_camera_wxyz\": [" << q.w() << ", " << q.x() << ", " << q.y() << ", "
-     << q.z() << "], \"frame\": \"x right, y down, z forward\"},\n"
-     << "  \"intrinsics\": {\"width\": " << k.width << ", \"height\": " << k.height << ", \"fx\": " << k.fx
-     << ", \"fy\": " << k.fy << ", \"cx\": " << k.cx << ", \"cy\": " << k.cy << ", \"distortion\": [" << k.distortion.k1
-     << ", " << k.distortion.k2 << ", " << k.distortion.p1 << ", " << k.distortion.p2 << ", " << k.distortion.k3
-     << "]},\n"
-     << "  \"cable_visible\": " << (t.cable_visible ? "true" : "false") << ",\n  \"centreline\": [";
-  for (std::size_t r = 0; r < t.centreline.size(); ++r) {
-    os << (r ? ", " : "") << "[";
-    for (std::size_t i = 0; i < t.centreline[r].size(); ++i)
-      os << (i ? ", " : "") << "[" << t.centreline[r][i].x() << ", " << t.centreline[r][i].y() << "]";
-    os << "]";
-  }
-  os << "]\n}\n";
-}
-}  // namespace
 
 int render_command(const Args& args) {
   std::string volume_path, trajectory_path, out_dir;
@@ -95,12 +67,16 @@ int render_command(const Args& args) {
     }
     std::snprintf(name, sizeof name, "depth_%05d.exr", i);
     image::write_exr(out_dir + "/" + name, w, h, {"Z"}, f.truth.depth);
+    // mask: the followed cable, as version 1 had it; labels: every cable.
     std::vector<std::uint8_t> mask(f.truth.cable_mask.size());
-    for (std::size_t k = 0; k < mask.size(); ++k) mask[k] = f.truth.cable_mask[k] ? 255 : 0;
+    for (std::size_t k = 0; k < mask.size(); ++k)
+      mask[k] = f.truth.followed_label > 0 && f.truth.cable_mask[k] == f.truth.followed_label ? 255 : 0;
     std::snprintf(name, sizeof name, "mask_%05d.png", i);
     image::write_png8(out_dir + "/" + name, w, h, 1, mask);
+    std::snprintf(name, sizeof name, "labels_%05d.png", i);
+    image::write_png8(out_dir + "/" + name, w, h, 1, f.truth.cable_mask);
     std::snprintf(name, sizeof name, "truth_%05d.json", i);
-    write_truth(out_dir + "/" + name, f.truth);
+    std::ofstream(out_dir + "/" + name) << render::truth_json(f.truth);
     const auto enc = render::encode_srgb8(f.image);
     const int ox = (i % cols) * tw, oy = (i / cols) * th;
     for (int y = 0; y < th; ++y)

@@ -7,6 +7,7 @@ add_library(murk_evaluation
   offline_sequence.cpp
   plot.cpp
   report_writer.cpp
+  contrast_curve.cpp
   campaign.cpp)
 add_library(murk::evaluation ALIAS murk_evaluation)
 target_include_directories(murk_evaluation PUBLIC ${MURK_INCLUDE_ROOT} ${OpenCV_INCLUDE_DIRS})

@@ -91,12 +91,45 @@ FrameMatch match_undistorted(const std::vector<std::vector<cv::Point2d>>& truth,
   return m;
 }
 
-FrameMatch match_frame(const FrameTruth& truth, const std::vector<cv::Point2d>& detection_distorted,
-                       const MatchTolerance& tol) {
+FrameMatch match_runs(const FrameTruth& truth, const std::vector<std::vector<cv::Point2d>>& runs_distorted,
+                      const std::vector<cv::Point2d>& detection_distorted, const MatchTolerance& tol) {
   std::vector<std::vector<cv::Point2d>> runs;
-  for (const auto& r : truth.centreline) runs.push_back(tracker::undistort_pixels(truth.intrinsics, r));
+  for (const auto& r : runs_distorted) runs.push_back(tracker::undistort_pixels(truth.intrinsics, r));
   return match_undistorted(runs, tracker::undistort_pixels(truth.intrinsics, detection_distorted),
                            truth.intrinsics.width, tol);
+}
+
+FrameMatch match_frame(const FrameTruth& truth, const std::vector<cv::Point2d>& detection_distorted,
+                       const MatchTolerance& tol) {
+  return match_runs(truth, truth.centreline, detection_distorted, tol);
+}
+
+OtherMatch match_others(const FrameTruth& truth, const FrameMatch& followed,
+                        const std::vector<cv::Point2d>& detection, const MatchTolerance& tol) {
+  OtherMatch out;
+  for (const auto& c : truth.cables) {
+    if (c.label == truth.followed_label) continue;
+    std::vector<std::vector<cv::Point2d>> seen;
+    for (const auto& r : c.runs)
+      if (r.seen) seen.push_back(r.points);
+    if (seen.empty()) continue;
+    const FrameMatch m = match_runs(truth, seen, detection, tol);
+    if (m.truth != TruthKind::visible) continue;
+    out.other_cable_visible = true;
+    // A confusion: this cable's line, not the followed one's.
+    if (out.confused_with.empty() && m.correct && !followed.correct)
+      out.confused_with = c.id.empty() ? "label " + std::to_string(c.label) : c.id;
+  }
+  const CableTruth* f = truth.followed();
+  if (f && followed.truth == TruthKind::absent) {
+    std::vector<std::vector<cv::Point2d>> buried;
+    for (const auto& r : f->runs)
+      if (r.cover == CableCover::buried) buried.push_back(r.points);
+    const FrameMatch m = match_runs(truth, buried, detection, tol);
+    out.burial = m.truth == TruthKind::visible;
+    out.on_buried_line = out.burial && m.correct;
+  }
+  return out;
 }
 
 }  // namespace murk::evaluation

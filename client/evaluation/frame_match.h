@@ -9,6 +9,7 @@
 // covers enough of the truth and both errors are within tolerance.
 
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "murk/client/evaluation/frame_truth.h"
@@ -40,5 +41,18 @@ FrameMatch match_undistorted(const std::vector<std::vector<cv::Point2d>>& truth,
 // Distorted pixels, as the truth and the tracker state them, undistorted with the frame's intrinsics.
 FrameMatch match_frame(const FrameTruth& truth, const std::vector<cv::Point2d>& detection_distorted,
                        const MatchTolerance& tol);
+// The same against other runs of the frame (another cable's, a buried stretch's), distorted pixels.
+FrameMatch match_runs(const FrameTruth& truth, const std::vector<std::vector<cv::Point2d>>& runs_distorted,
+                      const std::vector<cv::Point2d>& detection_distorted, const MatchTolerance& tol);
+
+// What else a frame's centreline may be (docs/evaluation.md; version-2 truth only).
+struct OtherMatch {
+  bool other_cable_visible = false;  // another cable is seen in the frame
+  std::string confused_with;         // the other cable the detection matches instead (its id, or "label k")
+  bool burial = false;               // the followed cable is absent, its buried line in view
+  bool on_buried_line = false;       // ... and the centreline is within tolerance of that line
+};
+OtherMatch match_others(const FrameTruth& truth, const FrameMatch& followed,
+                        const std::vector<cv::Point2d>& detection_distorted, const MatchTolerance& tol);
 
 }  // namespace murk::evaluation

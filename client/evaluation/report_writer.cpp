@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "murk/client/evaluation/contrast_curve.h"
 #include "murk/client/evaluation/plot.h"
 
 namespace murk::evaluation {
@@ -49,6 +50,10 @@ GroupRate pooled(const std::string& label, const std::vector<const EvaluatedSequ
     g.correct += s->metrics.correct;
     g.absent += s->metrics.absent;
     g.false_alarms += s->metrics.false_alarms;
+    g.confusions += s->metrics.confusions;
+    g.other_cable_frames += s->metrics.other_cable_frames;
+    g.burial_frames += s->metrics.burial_frames;
+    g.held_through_burial += s->metrics.held_through_burial;
   }
   if (g.visible > 0) g.detection_rate = double(g.correct) / g.visible;
   if (g.absent > 0) g.false_alarm_rate = double(g.false_alarms) / g.absent;
@@ -70,6 +75,12 @@ json metrics_json(const SequenceMetrics& m) {
           {"correct_held", m.correct_held},
           {"false_alarms", m.false_alarms},
           {"held_on_absent", m.held_on_absent},
+          {"confusions", m.confusions},
+          {"other_cable_frames", m.other_cable_frames},
+          {"confusion_rate", rate_json(m.confusion_rate)},
+          {"burial_frames", m.burial_frames},
+          {"held_through_burial", m.held_through_burial},
+          {"held_through_burial_rate", rate_json(m.held_through_burial_rate)},
           {"detection_rate", rate_json(m.detection_rate)},
           {"false_alarm_rate", rate_json(m.false_alarm_rate)},
           {"error_frames", m.error_frames},
@@ -209,7 +220,8 @@ std::vector<std::string> write_report(const std::vector<EvaluatedSequence>& seqs
     const auto& m = s.metrics;
     json frames = json::array();
     std::ostringstream csv;
-    csv << "index,t,truth,detected,held,confidence,overlaps,overlap,offset_px,angle_deg,correct\n";
+    csv << "index,t,truth,detected,held,confidence,overlaps,overlap,offset_px,angle_deg,correct,contrast_to_noise,"
+           "confused_with,burial,held_through_burial\n";
     for (const auto& f : s.frames) {
       frames.push_back({{"index", f.index},
                         {"t", f.t},
@@ -220,13 +232,20 @@ std::vector<std::string> write_report(const std::vector<EvaluatedSequence>& seqs
                         {"overlap", f.match.overlaps ? json(f.match.overlap) : json(nullptr)},
                         {"offset_px", f.match.overlaps ? json(f.match.offset_px) : json(nullptr)},
                         {"angle_deg", f.match.overlaps ? json(f.match.angle_deg) : json(nullptr)},
-                        {"correct", f.match.correct && f.has_centreline()}});
+                        {"correct", f.match.correct && f.has_centreline()},
+                        {"contrast_to_noise", f.contrast_to_noise ? json(*f.contrast_to_noise) : json(nullptr)},
+                        {"confused_with", f.confusion() ? json(f.other.confused_with) : json(nullptr)},
+                        {"burial", f.other.burial},
+                        {"held_through_burial", f.held_through_burial()}});
       csv << f.index << ',' << f.t << ',' << truth_name(f.match.truth) << ',' << int(f.detected) << ','
           << int(f.held) << ',' << fixed(f.confidence, 4) << ',' << int(f.match.overlaps) << ','
           << (f.match.overlaps ? fixed(f.match.overlap, 4) : "") << ','
           << (f.match.overlaps ? fixed(f.match.offset_px, 3) : "") << ','
           << (f.match.overlaps ? fixed(f.match.angle_deg, 3) : "") << ','
-          << int(f.match.correct && f.has_centreline()) << '\n';
+          << int(f.match.correct && f.has_centreline()) << ','
+          << (f.contrast_to_noise ? fixed(*f.contrast_to_noise, 3) : "") << ','
+          << (f.confusion() ? f.other.confused_with : "") << ',' << int(f.other.burial) << ','
+          << int(f.held_through_burial()) << '\n';
     }
     json j = {{"name", s.name},
               {"labels", labels_json(s.labels)},
@@ -260,8 +279,18 @@ std::vector<std::string> write_report(const std::vector<EvaluatedSequence>& seqs
   write_png(dir / "plots" / "detection_vs_water.png", group_chart("Detection rate by water type", "water", water));
   write_png(dir / "plots" / "detection_vs_altitude.png",
             group_chart("Detection rate by altitude", "altitude above the seabed", altitude));
+  int unmeasured = 0;
+  const auto contrast = rates_by_contrast(seqs, &unmeasured);
+  {
+    std::vector<Bar> bars;
+    for (const auto& b : contrast) bars.push_back({b.label, b.detection_rate.value_or(0.0), std::to_string(b.visible) + " fr."});
+    write_png(dir / "plots" / "detection_vs_contrast.png",
+              bar_chart("Detection rate by contrast to noise", "contrast-to-noise ratio of the followed cable",
+                        "detection rate", bars));
+  }
   written.push_back("plots/detection_vs_water.png");
   written.push_back("plots/detection_vs_altitude.png");
+  written.push_back("plots/detection_vs_contrast.png");
 
   // Annotated frames of the worst sequences.
   std::vector<std::size_t> order(seqs.size());
@@ -295,7 +324,11 @@ std::vector<std::string> write_report(const std::vector<EvaluatedSequence>& seqs
                     {"absent", total.absent},
                     {"false_alarms", total.false_alarms},
                     {"detection_rate", rate_json(total.detection_rate)},
-                    {"false_alarm_rate", rate_json(total.false_alarm_rate)}}},
+                    {"false_alarm_rate", rate_json(total.false_alarm_rate)},
+                    {"confusions", total.confusions},
+                    {"other_cable_frames", total.other_cable_frames},
+                    {"burial_frames", total.burial_frames},
+                    {"held_through_burial", total.held_through_burial}}},
                   {"sequences", all}};
   auto groups_json = [](const std::vector<GroupRate>& gs) {
     json a = json::array();
@@ -312,6 +345,16 @@ std::vector<std::string> write_report(const std::vector<EvaluatedSequence>& seqs
   };
   summary["by_water"] = groups_json(water);
   summary["by_altitude"] = groups_json(altitude);
+  json by_contrast = json::array();
+  for (const auto& b : contrast)
+    by_contrast.push_back({{"bin", b.label},
+                           {"lo", b.lo},
+                           {"hi", std::isinf(b.hi) ? json(nullptr) : json(b.hi)},
+                           {"visible", b.visible},
+                           {"correct", b.correct},
+                           {"detection_rate", rate_json(b.detection_rate)}});
+  summary["by_contrast_to_noise"] = by_contrast;
+  summary["unmeasured_contrast_frames"] = unmeasured;
   write_text(dir / "summary.json", summary.dump(2) + "\n");
   written.push_back("summary.json");
 
@@ -325,7 +368,9 @@ std::vector<std::string> write_report(const std::vector<EvaluatedSequence>& seqs
      << "**Overall: detection rate " << rate_text(total.detection_rate) << "** (" << total.correct << " of "
      << total.visible << " frames with a visible cable), false-alarm rate " << rate_text(total.false_alarm_rate)
      << " (" << total.false_alarms << " of " << total.absent << " frames without one), " << total.sequences
-     << " sequence(s).\n\n"
+     << " sequence(s). Confusions (another cable's line): " << total.confusions << " (of " << total.other_cable_frames
+     << " frames with another cable in view); held through burial: " << total.held_through_burial << " of "
+     << total.burial_frames << " frames with the followed cable buried in view.\n\n"
      << "## Sequences\n\n"
      << "| sequence | water | altitude | lights | noise | frames | visible | detection | false alarms | offset mean / "
         "p95 (px) | angle mean / p95 (deg) | losses | re-acquire mean / max (s) | tracker ms/frame |\n"
@@ -345,7 +390,14 @@ std::vector<std::string> write_report(const std::vector<EvaluatedSequence>& seqs
   md << "\n## By water type\n\n"
      << group_table("water", water) << "\n![detection rate by water](plots/detection_vs_water.png)\n\n"
      << "## By altitude\n\n"
-     << group_table("altitude", altitude) << "\n![detection rate by altitude](plots/detection_vs_altitude.png)\n";
+     << group_table("altitude", altitude) << "\n![detection rate by altitude](plots/detection_vs_altitude.png)\n\n"
+     << "## By contrast to noise\n\nThe followed cable's noise-free contrast against the seabed beside it over the "
+        "sensor's noise (docs/evaluation.md), every visible frame of every sequence pooled.\n\n"
+     << "| contrast to noise | visible frames | correct | detection rate |\n|---|---|---|---|\n";
+  for (const auto& b : contrast)
+    md << "| " << b.label << " | " << b.visible << " | " << b.correct << " | " << rate_text(b.detection_rate) << " |\n";
+  if (unmeasured > 0) md << "\n" << unmeasured << " visible frames have no measured ratio (version-1 truth).\n";
+  md << "\n![detection rate by contrast to noise](plots/detection_vs_contrast.png)\n";
   if (!worst.empty()) {
     md << "\n## Worst sequences\n\nTruth in green, detection in red (dashed: held by the track, not measured).\n";
     for (std::size_t i : worst) {

@@ -4,7 +4,7 @@
 //
 //   summary.md, summary.json, sequences.csv      every sequence and the totals
 //   sequences/NAME.json, sequences/NAME.csv      one sequence, frame by frame
-//   plots/detection_vs_water.png, plots/detection_vs_altitude.png
+//   plots/detection_vs_water.png, plots/detection_vs_altitude.png, plots/detection_vs_contrast.png
 //   worst/NAME/frame_NNNNN.png                   annotated frames of the worst sequences
 //
 // docs/evaluation.md defines every figure.
@@ -28,6 +28,7 @@ struct ReportOptions {
 struct GroupRate {
   std::string label;
   int sequences = 0, visible = 0, correct = 0, absent = 0, false_alarms = 0;
+  int confusions = 0, other_cable_frames = 0, burial_frames = 0, held_through_burial = 0;
   std::optional<double> detection_rate, false_alarm_rate;
 };
 std::vector<GroupRate> rates_by_water(const std::vector<EvaluatedSequence>& seqs);

@@ -15,7 +15,7 @@ SequenceEvaluator::SequenceEvaluator(std::string name, SequenceLabels labels, Ma
 
 double frame_badness(const FrameResult& r, const MatchTolerance& tol, int image_width) {
   switch (r.match.truth) {
-    case TruthKind::absent: return r.detected ? 2.0 : 0.0;
+    case TruthKind::absent: return r.detected && !r.held_through_burial() ? 2.0 : 0.0;
     case TruthKind::marginal: return 0.0;
     case TruthKind::visible: break;
   }
@@ -33,8 +33,10 @@ const FrameResult& SequenceEvaluator::add(const cv::Mat& image, const FrameTruth
   r.detected = detection.detected;
   r.held = detection.held;
   r.confidence = detection.confidence;
-  r.match = match_frame(truth, detection.has_centreline() ? detection.centreline : std::vector<cv::Point2d>{},
-                        s_.tolerance);
+  const std::vector<cv::Point2d> line = detection.has_centreline() ? detection.centreline : std::vector<cv::Point2d>{};
+  r.match = match_frame(truth, line, s_.tolerance);
+  r.other = match_others(truth, r.match, line, s_.tolerance);
+  if (const CableTruth* f = truth.followed()) r.contrast_to_noise = f->contrast_to_noise;
   s_.image_width = truth.intrinsics.width;
   s_.image_height = truth.intrinsics.height;
   tracker_ms_total_ += tracker_ms;

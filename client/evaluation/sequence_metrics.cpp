@@ -29,10 +29,14 @@ SequenceMetrics compute_metrics(const std::vector<FrameResult>& frames) {
   bool previous_correct = false;  // the previous frame with a visible cable was found
   double lost_t = 0.0;
   for (const FrameResult& f : frames) {
+    if (f.match.truth != TruthKind::marginal && f.other.other_cable_visible) ++m.other_cable_frames;
     switch (f.match.truth) {
       case TruthKind::absent:
         ++m.absent;
-        if (f.detected) ++m.false_alarms;
+        if (f.other.burial) ++m.burial_frames;
+        if (f.held_through_burial()) ++m.held_through_burial;
+        else if (f.confusion()) ++m.confusions;
+        else if (f.detected) ++m.false_alarms;
         else if (f.held) ++m.held_on_absent;
         continue;
       case TruthKind::marginal:
@@ -42,6 +46,7 @@ SequenceMetrics compute_metrics(const std::vector<FrameResult>& frames) {
     }
     ++m.visible;
     const bool correct = f.has_centreline() && f.match.correct;
+    if (!correct && f.confusion()) ++m.confusions;
     if (correct) {
       ++m.correct;
       if (!f.detected) ++m.correct_held;
@@ -70,6 +75,8 @@ SequenceMetrics compute_metrics(const std::vector<FrameResult>& frames) {
   }
   if (m.visible > 0) m.detection_rate = double(m.correct) / m.visible;
   if (m.absent > 0) m.false_alarm_rate = double(m.false_alarms) / m.absent;
+  if (m.other_cable_frames > 0) m.confusion_rate = double(m.confusions) / m.other_cable_frames;
+  if (m.burial_frames > 0) m.held_through_burial_rate = double(m.held_through_burial) / m.burial_frames;
   m.error_frames = int(offsets.size());
   m.offset_mean_px = mean(offsets);
   m.offset_p95_px = percentile(offsets, 0.95);

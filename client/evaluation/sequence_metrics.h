@@ -17,8 +17,14 @@ struct FrameResult {
   bool detected = false;  // the tracker measured a centreline in this frame
   bool held = false;      // it reported its track's prediction
   double confidence = 0.0;
-  FrameMatch match;
+  FrameMatch match;  // against the followed cable's seen centreline
+  OtherMatch other;  // other cables and the followed cable's buried line (version-2 truth)
+  std::optional<double> contrast_to_noise;  // the followed cable's, when it is in the frame
   bool has_centreline() const { return detected || held; }
+  // The centreline is another cable's (with one, measured or held).
+  bool confusion() const { return has_centreline() && !other.confused_with.empty(); }
+  // The centreline stays on the followed cable's buried line.
+  bool held_through_burial() const { return has_centreline() && other.on_buried_line; }
 };
 
 struct Reacquisition {
@@ -32,8 +38,16 @@ struct SequenceMetrics {
   int frames = 0, visible = 0, absent = 0, marginal = 0;
   int correct = 0;                  // visible frames with a correct centreline (measured or held)
   int correct_held = 0;             // ... of them held, not measured
-  int false_alarms = 0;             // absent frames with a measured centreline
-  int held_on_absent = 0;           // absent frames with a held prediction (not a false alarm)
+  int false_alarms = 0;             // absent frames with a measured centreline on no cable's line
+  int held_on_absent = 0;           // absent frames with a held prediction on no cable's line (not a false alarm)
+  // Confusions: visible or absent frames whose centreline is another cable's
+  // (not a false alarm; a miss when the followed cable is visible).
+  int confusions = 0, other_cable_frames = 0;   // ... and frames with another cable seen
+  // Absent frames with the followed cable's buried line in view, and those
+  // whose centreline stays within tolerance of it (not a false alarm).
+  int burial_frames = 0, held_through_burial = 0;
+  std::optional<double> confusion_rate;            // confusions / other_cable_frames
+  std::optional<double> held_through_burial_rate;  // held_through_burial / burial_frames
   std::optional<double> detection_rate;    // correct / visible
   std::optional<double> false_alarm_rate;  // false_alarms / absent
   // Errors over visible frames whose centreline overlaps the truth.

@@ -7,6 +7,7 @@
 #include <netdb.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -93,30 +94,28 @@ evaluation::FrameTruth truth_of(const v1::RenderedFrame& f) {
     for (const auto& p : run.points()) pts.emplace_back(p.x(), p.y());
     t.centreline.push_back(std::move(pts));
   }
-  return t;
-}
-
-// The truth as `murk render` writes it, so saved frames can be evaluated offline.
-std::string truth_json(const evaluation::FrameTruth& t) {
-  nlohmann::json j;
-  j["index"] = t.index;
-  j["t"] = t.t;
-  j["vehicle"] = {{"position", t.vehicle_position}, {"world_from_vehicle_wxyz", t.world_from_vehicle_wxyz}};
-  j["camera"] = {{"position", t.camera_position},
-                 {"world_from_camera_wxyz", t.world_from_camera_wxyz},
-                 {"frame", "x right, y down, z forward"}};
-  const auto& k = t.intrinsics;
-  j["intrinsics"] = {{"width", k.width}, {"height", k.height}, {"fx", k.fx}, {"fy", k.fy},
-                     {"cx", k.cx},       {"cy", k.cy},         {"distortion", k.distortion}};
-  j["cable_visible"] = t.cable_visible;
-  nlohmann::json runs = nlohmann::json::array();
-  for (const auto& run : t.centreline) {
-    nlohmann::json r = nlohmann::json::array();
-    for (const auto& p : run) r.push_back({p.x, p.y});
-    runs.push_back(r);
+  t.version = std::max(1, g.truth_version());
+  t.followed_label = g.followed_label();
+  for (const auto& c : g.cables()) {
+    evaluation::CableTruth ct;
+    ct.id = c.id();
+    ct.label = c.label();
+    ct.visible = c.visible();
+    if (c.has_contrast()) ct.contrast_to_noise = c.contrast().contrast_to_noise();
+    for (const auto& run : c.runs()) {
+      evaluation::CableRunTruth r;
+      r.cover = run.cover() == v1::CABLE_COVER_BURIED           ? evaluation::CableCover::buried
+                : run.cover() == v1::CABLE_COVER_PARTLY_COVERED ? evaluation::CableCover::partly_covered
+                                                                : evaluation::CableCover::exposed;
+      r.seen = run.seen();
+      r.s_begin_m = run.s_begin_m();
+      r.s_end_m = run.s_end_m();
+      for (const auto& p : run.points()) r.points.emplace_back(p.x(), p.y());
+      ct.runs.push_back(std::move(r));
+    }
+    t.cables.push_back(std::move(ct));
   }
-  j["centreline"] = runs;
-  return j.dump(2) + "\n";
+  return t;
 }
 
 // One sequence on one server: solve (or reuse), stream, track, score.
@@ -154,7 +153,7 @@ evaluation::EvaluatedSequence run_sequence(client::ServiceClient& server, const 
       std::snprintf(name, sizeof name, "frame_%05d.png", f.index());
       std::ofstream(frames_dir / name, std::ios::binary).write(data.data(), std::streamsize(data.size()));
       std::snprintf(name, sizeof name, "truth_%05d.json", f.index());
-      std::ofstream(frames_dir / name) << truth_json(truth);
+      std::ofstream(frames_dir / name) << evaluation::frame_truth_json(truth);
     }
     return true;
   });

@@ -4,6 +4,8 @@ add_library(murk_render
   renderer.cpp
   frame_pipeline.cpp
   frame_maker.cpp
+  ground_truth.cpp
+  truth_file.cpp
   peak_blur.cpp)
 add_library(murk::render ALIAS murk_render)
 target_include_directories(murk_render PUBLIC ${MURK_INCLUDE_ROOT})

@@ -38,7 +38,9 @@ Trajectory trajectory_of(const scene::SceneDesc& s, const scene::TrajectoryDesc&
       return Trajectory(std::move(w));
     }
     case scene::TrajectoryKind::follow_cable:
-      return follow_cable(s, {t.altitude, t.lateral_offset, t.speed, t.heading_noise_deg, 1.0, t.seed});
+      return follow_cable(s, {t.altitude, t.lateral_offset, t.speed, t.heading_noise_deg, 1.0, t.seed, t.cable});
+    case scene::TrajectoryKind::crossing_pass:
+      return crossing_pass(s, {t.cable, t.at_m, t.angle_deg, t.length, t.altitude, t.speed});
     case scene::TrajectoryKind::lawnmower: {
       Lawnmower o;
       o.min = t.from.cwiseMin(t.to);
@@ -200,6 +202,9 @@ FrameMaker::FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDe
         break;
       }
   poses_ = frame_poses(volume.scene, desc.trajectory);
+  followed_ = scene::find_cable(volume.scene, desc.trajectory.cable);
+  if (followed_ < 0 && !desc.trajectory.cable.empty())
+    throw std::invalid_argument("trajectory: the scene has no cable \"" + desc.trajectory.cable + "\"");
   if (c.peak_blur && render_quality(volume.scene.solver.quality).peak_blur)
     if (const double scale = pixels_per_radian(rays_); scale > 0.0) blur_.emplace(volume, scale);
 }
@@ -256,6 +261,8 @@ Frame FrameMaker::render(int index) const {
   }
   f.times.develop = since(t0);
   t0 = Clock::now();
+  // The noise-free frame, for the cables' contrast to noise.
+  const DevelopedFrame clean = f.image;
   add_sensor_noise(f.image, desc_.camera.full_well_e, desc_.camera.read_noise_e,
                    std::uint64_t(desc_.camera.seed) * 1000003ULL + std::uint64_t(index), threads_);
   f.times.noise = since(t0);
@@ -270,45 +277,16 @@ Frame FrameMaker::render(int index) const {
   t.world_from_camera = Eigen::Quaterniond(world_from_camera);
   t.intrinsics = camera_.intrinsics();
   t.depth = f.bands.depth;
-  const int w = f.bands.width, h = f.bands.height;
-  t.cable_mask.assign(std::size_t(w) * h, 0);
-  int cable_object = -1;
-  for (std::size_t o = 0; o < volume_.scene.objects.size(); ++o)
-    if (std::holds_alternative<scene::CableDesc>(volume_.scene.objects[o].shape)) {
-      cable_object = static_cast<int>(o);
-      break;
-    }
-  if (cable_object < 0) {
-    f.times.truth = since(t0);
-    return f;
-  }
-  for (std::size_t px = 0; px < t.cable_mask.size(); ++px) t.cable_mask[px] = f.bands.object[px] == cable_object;
-  // The centreline: its points in order, kept where the pixel they land on sees the cable.
-  const auto& cable = std::get<scene::CableDesc>(volume_.scene.objects[std::size_t(cable_object)].shape);
-  const auto line = scene::cable_centreline(cable, 64);
-  const Eigen::Matrix3d camera_from_world = world_from_camera.transpose();
-  std::vector<Eigen::Vector2d> run;
-  auto close_run = [&] {
-    if (run.size() >= 2) t.centreline.push_back(run);
-    run.clear();
-  };
-  for (const auto& p : line) {
-    const auto px = camera_.project(camera_from_world * (p - t.camera_position));
-    bool seen = false;
-    if (px && px->x() >= 0 && px->y() >= 0 && px->x() < w && px->y() < h) {
-      // Visible when the ray through that pixel ends on the cable (not buried,
-      // not behind a rock), or grazes it one pixel off.
-      for (int dy = -1; dy <= 1 && !seen; ++dy)
-        for (int dx = -1; dx <= 1 && !seen; ++dx) {
-          const int xx = int(px->x()) + dx, yy = int(px->y()) + dy;
-          if (xx >= 0 && yy >= 0 && xx < w && yy < h) seen = t.cable_mask[std::size_t(yy) * w + xx];
-        }
-    }
-    if (seen) run.push_back(*px);
-    else close_run();
-  }
-  close_run();
-  t.cable_visible = !t.centreline.empty();
+  TruthInputs in;
+  in.camera = &camera_;
+  in.camera_position = t.camera_position;
+  in.world_from_camera = world_from_camera;
+  in.bands = &f.bands;
+  in.clean = &clean;
+  in.full_well_e = desc_.camera.full_well_e;
+  in.read_noise_e = desc_.camera.read_noise_e;
+  in.bits = desc_.camera.bits;
+  make_cable_truth(volume_.scene, followed_, in, t);
   f.times.truth = since(t0);
   return f;
 }

@@ -10,25 +10,12 @@
 
 #include "murk/core/lightfield/light_field.h"
 #include "murk/core/render/camera.h"
+#include "murk/core/render/ground_truth.h"
 #include "murk/core/render/renderer.h"
 #include "murk/core/render/trajectory.h"
 #include "murk/core/scene/render_desc.h"
 
 namespace murk::render {
-
-struct GroundTruth {
-  int index = 0;
-  Pose pose;                          // the vehicle's
-  Eigen::Vector3d camera_position = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond world_from_camera = Eigen::Quaterniond::Identity();
-  Intrinsics intrinsics;
-  bool cable_visible = false;
-  // The cable's visible centreline in pixels, in order along the cable; a run
-  // breaks (a new inner vector) where the cable is hidden or leaves the image.
-  std::vector<std::vector<Eigen::Vector2d>> centreline;
-  std::vector<std::uint8_t> cable_mask;  // 1 where a pixel's ray ends on the cable
-  std::vector<float> depth;              // m along the ray; infinity where none
-};
 
 // Where a frame's time went, thread seconds.
 struct FrameTimes {
@@ -54,7 +41,8 @@ std::vector<Pose> frame_poses(const scene::SceneDesc& scene, const scene::Trajec
 
 class FrameMaker {
  public:
-  // Throws std::invalid_argument when the trajectory cannot be built for this scene.
+  // Throws std::invalid_argument when the trajectory cannot be built for this
+  // scene (or names a cable it does not have).
   FrameMaker(const solver::SolvedVolume& volume, const scene::RenderDesc& desc, int threads = 0);
 
   int frames() const { return static_cast<int>(poses_.size()); }
@@ -79,6 +67,7 @@ class FrameMaker {
   Trajectory trajectory_;
   std::vector<Pose> poses_;
   std::optional<PeakBlur> blur_;  // unless the render file turns it off
+  int followed_ = -1;  // the object the truth's version-1 fields describe
   int threads_;
 };
 

@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "murk/core/scene/cable_route.h"
 #include "murk/core/scene/geometry.h"
 
 namespace murk::render {
@@ -21,6 +22,13 @@ Pose level_pose(double t, const Eigen::Vector3d& p, const Eigen::Vector2d& dir, 
   pose.position = p;
   pose.world_from_vehicle = attitude_from_ypr(std::atan2(dir.y(), dir.x()) / kDeg + extra_yaw_deg, 0.0, 0.0);
   return pose;
+}
+// The cable with this id ("": the first), or an error naming the generator.
+const scene::CableDesc* find(const scene::SceneDesc& s, const std::string& id, const char* who) {
+  const int o = scene::find_cable(s, id);
+  if (o < 0)
+    throw std::invalid_argument(std::string(who) + ": the scene has no cable" + (id.empty() ? "" : " \"" + id + "\""));
+  return &std::get<scene::CableDesc>(s.objects[std::size_t(o)].shape);
 }
 }  // namespace
 
@@ -82,10 +90,7 @@ std::vector<Pose> Trajectory::sample(double rate) const {
 }
 
 Trajectory follow_cable(const scene::SceneDesc& s, const FollowCable& o) {
-  const scene::CableDesc* cable = nullptr;
-  for (const auto& obj : s.objects)
-    if ((cable = std::get_if<scene::CableDesc>(&obj.shape))) break;
-  if (!cable) throw std::invalid_argument("follow_cable: the scene has no cable");
+  const scene::CableDesc* cable = find(s, o.cable, "follow_cable");
   if (!(o.speed > 0.0)) throw std::invalid_argument("follow_cable: speed must be > 0");
   const auto line = scene::cable_centreline(*cable, 16);
   // Arc length along the centreline (horizontal).
@@ -137,6 +142,18 @@ Trajectory straight_pass(const scene::SceneDesc& s, const Eigen::Vector2d& from,
   const Eigen::Vector2d dir = (to - from) / len;
   return Trajectory({level_pose(0.0, Eigen::Vector3d(from.x(), from.y(), seabed_z(s) + altitude), dir),
                      level_pose(len / speed, Eigen::Vector3d(to.x(), to.y(), seabed_z(s) + altitude), dir)});
+}
+
+Trajectory crossing_pass(const scene::SceneDesc& s, const CrossingPass& o) {
+  const scene::CableDesc* cable = find(s, o.cable, "crossing_pass");
+  if (!(o.length > 0.0)) throw std::invalid_argument("crossing_pass: length must be > 0");
+  const scene::CableRoute route = scene::cable_route(*cable, 16);
+  Eigen::Vector2d along;
+  const Eigen::Vector3d at = route.at(o.at_m.value_or(0.5 * route.length_m()), &along);
+  const double a = o.angle_deg * kDeg;
+  const Eigen::Vector2d dir = std::cos(a) * along + std::sin(a) * Eigen::Vector2d(-along.y(), along.x());
+  const Eigen::Vector2d centre = at.head<2>();
+  return straight_pass(s, centre - 0.5 * o.length * dir, centre + 0.5 * o.length * dir, o.altitude, o.speed);
 }
 
 }  // namespace murk::render

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "murk/core/scene/scene_desc.h"
@@ -37,15 +39,30 @@ class Trajectory {
   std::vector<Pose> w_;
 };
 
-// Follow the first cable at `altitude` above the seabed, `lateral_offset` to its
-// left (metres, positive to port), at `speed` m/s, with seeded heading noise of
-// standard deviation heading_noise_deg (smooth: one random value per waypoint).
+// Follow a cable (by id; "" the scene's first) from end to end, buried
+// stretches included, as a survey does: at `altitude` above the seabed,
+// `lateral_offset` to its left (metres, positive to port), at `speed` m/s,
+// with seeded heading noise of standard deviation heading_noise_deg (smooth:
+// one random value per waypoint). Throws std::invalid_argument for an id the
+// scene has no cable of.
 struct FollowCable {
   double altitude = 2.0, lateral_offset = 0.0, speed = 0.5, heading_noise_deg = 0.0;
   double waypoint_spacing = 1.0;  // m along the cable
   unsigned seed = 1;
+  std::string cable;
 };
 Trajectory follow_cable(const scene::SceneDesc& scene, const FollowCable& options);
+
+// A straight pass across a cable: centred on the point at arc length at_m
+// along it (default: its middle), heading at angle_deg to the cable's
+// direction there (90: square across, towards its port side; 0: along it),
+// `length` m long, at altitude, heading along the pass.
+struct CrossingPass {
+  std::string cable;  // "": the scene's first
+  std::optional<double> at_m;
+  double angle_deg = 90.0, length = 8.0, altitude = 2.0, speed = 0.5;
+};
+Trajectory crossing_pass(const scene::SceneDesc& scene, const CrossingPass& options);
 
 // Back-and-forth lines over a rectangle, spacing apart, at altitude, heading along x.
 struct Lawnmower {

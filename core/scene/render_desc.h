@@ -40,7 +40,7 @@ struct WaypointDesc {
   double yaw_deg = 0, pitch_deg = 0, roll_deg = 0;
 };
 
-enum class TrajectoryKind { waypoints, follow_cable, lawnmower, straight_pass };
+enum class TrajectoryKind { waypoints, follow_cable, lawnmower, straight_pass, crossing_pass };
 
 struct TrajectoryDesc {
   TrajectoryKind kind = TrajectoryKind::waypoints;
@@ -50,6 +50,13 @@ struct TrajectoryDesc {
   double altitude = 2.0, lateral_offset = 0.0, speed = 0.5, heading_noise_deg = 0.0, spacing = 2.0;
   unsigned seed = 1;
   Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();  // straight_pass, lawnmower area
+  // The cable followed or crossed, by id ("": the scene's first); the truth's
+  // version-1 fields describe it whatever the trajectory.
+  std::string cable;
+  // crossing_pass: where along the cable (arc length; default its middle), at
+  // what angle to it (90: square across), and how long a pass.
+  std::optional<double> at_m;
+  double angle_deg = 90.0, length = 8.0;
 };
 
 struct RenderDesc {

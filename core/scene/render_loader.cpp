@@ -142,10 +142,25 @@ void trajectory(MapReader& top, TrajectoryDesc& t, Diagnostics& d) {
   if (has_generator) {
     MapReader g(m.get("generator"), m.path("generator"), d);
     if (g.valid()) {
-      if (auto v = g.choice("type", {"follow_cable", "lawnmower", "straight_pass"}, true))
-        t.kind = *v == "follow_cable" ? TrajectoryKind::follow_cable
-                 : *v == "lawnmower"  ? TrajectoryKind::lawnmower
-                                      : TrajectoryKind::straight_pass;
+      if (auto v = g.choice("type", {"follow_cable", "lawnmower", "straight_pass", "crossing_pass"}, true))
+        t.kind = *v == "follow_cable"    ? TrajectoryKind::follow_cable
+                 : *v == "lawnmower"     ? TrajectoryKind::lawnmower
+                 : *v == "straight_pass" ? TrajectoryKind::straight_pass
+                                         : TrajectoryKind::crossing_pass;
+      if (auto v = g.string("cable")) {
+        // Whether the scene has it is checked where both meet (FrameMaker).
+        if (v->empty()) d.error(g.path("cable"), "must not be empty (leave it out for the scene's first cable)");
+        else t.cable = *v;
+      }
+      if (auto v = g.number("at_m")) {
+        if (check_non_negative(*v, g.path("at_m"), d)) t.at_m = *v;
+      }
+      if (auto v = g.number("angle_deg")) {
+        if (check_range(*v, Range::closed(-180.0, 180.0), g.path("angle_deg"), d)) t.angle_deg = *v;
+      }
+      if (auto v = g.number("length")) {
+        if (check_positive(*v, g.path("length"), d)) t.length = *v;
+      }
       if (auto v = g.number("altitude")) {
         if (check_positive(*v, g.path("altitude"), d)) t.altitude = *v;
       }

@@ -221,10 +221,44 @@ void truth_to_proto(const render::Frame& f, const FrameFormat& format, v1::Groun
       q->set_y(p.y());
     }
   }
+  g->set_truth_version(render::kTruthVersion);
+  g->set_followed_label(t.followed_label);
+  for (const auto& c : t.cables) {
+    if (c.label == t.followed_label) g->set_followed_cable(c.id);
+    auto* ct = g->add_cables();
+    ct->set_id(c.id);
+    ct->set_label(c.label);
+    ct->set_visible(c.visible);
+    for (const auto& run : c.runs) {
+      auto* r = ct->add_runs();
+      r->set_cover(run.cover == scene::CableCover::exposed          ? v1::CABLE_COVER_EXPOSED
+                   : run.cover == scene::CableCover::partly_covered ? v1::CABLE_COVER_PARTLY_COVERED
+                                                                    : v1::CABLE_COVER_BURIED);
+      r->set_seen(run.seen);
+      r->set_s_begin_m(run.s_begin_m);
+      r->set_s_end_m(run.s_end_m);
+      for (const auto& p : run.points) {
+        auto* q = r->add_points();
+        q->set_x(p.x());
+        q->set_y(p.y());
+      }
+    }
+    if (c.contrast) {
+      auto* k = ct->mutable_contrast();
+      k->set_contrast_to_noise(c.contrast->contrast_to_noise);
+      k->set_cable_level(c.contrast->cable_level);
+      k->set_seabed_level(c.contrast->seabed_level);
+      k->set_noise(c.contrast->noise);
+      k->set_cable_pixels(c.contrast->cable_pixels);
+      k->set_seabed_pixels(c.contrast->seabed_pixels);
+    }
+  }
   if (format.include_mask) {
     std::vector<std::uint8_t> mask(t.cable_mask.size());
-    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = t.cable_mask[i] ? 255 : 0;
+    for (std::size_t i = 0; i < mask.size(); ++i)
+      mask[i] = t.followed_label > 0 && t.cable_mask[i] == t.followed_label ? 255 : 0;
     g->set_mask_png(bytes_of(image::encode_png8(w, h, 1, mask)));
+    g->set_labels_png(bytes_of(image::encode_png8(w, h, 1, t.cable_mask)));
   }
   if (format.include_depth) g->set_depth_exr(bytes_of(image::encode_exr(w, h, {"Z"}, t.depth)));
 }

@@ -92,3 +92,51 @@ TEST(FrameMatch, MeasuresInUndistortedPixels) {
   EXPECT_NEAR(m.angle_deg, 0.0, 1e-3);
   EXPECT_TRUE(m.correct);
 }
+
+namespace {
+// A version-2 truth: the followed cable (label 1) down x = 100, the other (label 2) down x = 250;
+// no lens distortion, so pixels are as given.
+FrameTruth two_cables(bool followed_seen) {
+  FrameTruth t;
+  t.version = 2;
+  t.intrinsics.width = 320;
+  t.intrinsics.height = 240;
+  t.intrinsics.fx = t.intrinsics.fy = 200;
+  t.intrinsics.cx = 160;
+  t.intrinsics.cy = 120;
+  t.followed_label = 1;
+  CableTruth ours{"export", 1, followed_seen, {}, std::nullopt};
+  ours.runs.push_back({followed_seen ? CableCover::exposed : CableCover::buried, followed_seen, 0.0, 2.0, vertical(100, 0, 200)});
+  CableTruth other{"telecom", 2, true, {}, std::nullopt};
+  other.runs.push_back({CableCover::exposed, true, 0.0, 2.0, vertical(250, 0, 200)});
+  t.cables = {ours, other};
+  if (followed_seen) t.centreline = {vertical(100, 0, 200)};
+  t.cable_visible = followed_seen;
+  return t;
+}
+}  // namespace
+
+TEST(FrameMatch, ADetectionOfAnotherCableIsAConfusion) {
+  const FrameTruth t = two_cables(true);
+  const auto on_other = vertical(252, 0, 200, 2);
+  const FrameMatch m = match_frame(t, on_other, {});
+  EXPECT_FALSE(m.correct);
+  const OtherMatch o = match_others(t, m, on_other, {});
+  EXPECT_TRUE(o.other_cable_visible);
+  EXPECT_EQ(o.confused_with, "telecom");
+  const auto on_ours = vertical(101, 0, 200, 2);
+  EXPECT_EQ(match_others(t, match_frame(t, on_ours, {}), on_ours, {}).confused_with, "") << "the followed cable found";
+}
+
+TEST(FrameMatch, AHeldTrackOnTheBuriedLineIsHeldThroughBurial) {
+  const FrameTruth t = two_cables(false);
+  const auto along = vertical(104, 0, 200, 2);
+  const FrameMatch m = match_frame(t, along, {});
+  EXPECT_EQ(m.truth, TruthKind::absent) << "nothing of the followed cable is seen";
+  const OtherMatch o = match_others(t, m, along, {});
+  EXPECT_TRUE(o.burial);
+  EXPECT_TRUE(o.on_buried_line);
+  const auto off = vertical(140, 0, 200, 2);  // 40 px off: beyond 5 % of 320
+  EXPECT_FALSE(match_others(t, match_frame(t, off, {}), off, {}).on_buried_line);
+  EXPECT_TRUE(match_others(t, m, {}, {}).burial) << "a burial frame whether or not anything is reported";
+}

@@ -74,3 +74,68 @@ TEST(FrameTruth, ErrorsNameTheFileAndKey) {
   EXPECT_NE(error_of("{\"index\": ").find("t.json: not JSON"), std::string::npos);
   EXPECT_THROW(read_frame_truth(data + "no_such_file.json"), std::runtime_error);
 }
+
+namespace {
+// Version 2: the same frame with every cable (docs/render-format.md, truth files).
+std::string version2(const std::string& version = "2") {
+  std::string j = valid;
+  j.insert(1, "\"truth_version\": " + version + ", ");
+  j.insert(j.size() - 1, R"(, "followed_cable": {"id": "export", "label": 1},
+      "cables": [{"id": "export", "label": 1, "visible": true, "contrast": {"contrast_to_noise": 12.5},
+                  "runs": [{"cover": "exposed", "seen": true, "s_m": [0, 2], "points": [[1, 2], [3, 4]]},
+                           {"cover": "buried", "seen": false, "s_m": [2, 4], "points": [[3, 4], [5, 6]]}]},
+                 {"id": "", "label": 2, "visible": false, "contrast": null, "runs": []}])");
+  return j;
+}
+}  // namespace
+
+TEST(FrameTruth, AVersionOneFileHasNoCables) {
+  const FrameTruth t = parse_frame_truth(valid);
+  EXPECT_EQ(t.version, 1);
+  EXPECT_TRUE(t.cables.empty());
+  EXPECT_EQ(t.followed(), nullptr);
+  EXPECT_TRUE(t.cable_visible) << "its own fields read as they did";
+}
+
+TEST(FrameTruth, ReadsEveryCableOfAVersionTwoFile) {
+  const FrameTruth t = parse_frame_truth(version2());
+  EXPECT_EQ(t.version, 2);
+  ASSERT_EQ(t.cables.size(), 2u);
+  ASSERT_NE(t.followed(), nullptr);
+  EXPECT_EQ(t.followed()->id, "export");
+  EXPECT_EQ(*t.followed()->contrast_to_noise, 12.5);
+  ASSERT_EQ(t.cables[0].runs.size(), 2u);
+  EXPECT_EQ(t.cables[0].runs[1].cover, CableCover::buried);
+  EXPECT_FALSE(t.cables[0].runs[1].seen);
+  EXPECT_EQ(t.cables[0].runs[1].s_begin_m, 2.0);
+  EXPECT_EQ(t.cables[0].runs[1].points[1], cv::Point2d(5, 6));
+  EXPECT_FALSE(t.cables[1].contrast_to_noise.has_value());
+}
+
+TEST(FrameTruth, WritesWhatItReads) {
+  const FrameTruth t = parse_frame_truth(version2());
+  const FrameTruth again = parse_frame_truth(frame_truth_json(t));
+  EXPECT_EQ(again.version, 2);
+  EXPECT_EQ(again.followed_label, 1);
+  ASSERT_EQ(again.cables.size(), 2u);
+  EXPECT_EQ(again.cables[0].runs[1].cover, CableCover::buried);
+  EXPECT_EQ(again.cables[0].runs[0].points, t.cables[0].runs[0].points);
+  EXPECT_EQ(again.centreline, t.centreline);
+  EXPECT_EQ(*again.cables[0].contrast_to_noise, 12.5);
+  // A version-1 truth is written as a version-2 one without cables.
+  const FrameTruth old = parse_frame_truth(frame_truth_json(parse_frame_truth(valid)));
+  EXPECT_TRUE(old.cables.empty());
+  EXPECT_EQ(old.centreline, parse_frame_truth(valid).centreline);
+}
+
+TEST(FrameTruth, VersionTwoErrorsNameTheKey) {
+  EXPECT_NE(error_of(version2("3")).find("truth_version: is 3; this client reads versions up to 2"), std::string::npos)
+      << error_of(version2("3"));
+  std::string bad = version2();
+  bad.replace(bad.find("\"buried\""), 8, "\"sunk\"");
+  EXPECT_NE(error_of(bad).find("cables[0].runs[1].cover: must be exposed, partly_covered or buried"), std::string::npos)
+      << error_of(bad);
+  std::string orphan = version2();
+  orphan.replace(orphan.find("\"label\": 1}"), 11, "\"label\": 7}");
+  EXPECT_NE(error_of(orphan).find("followed_cable.label: names no cable"), std::string::npos) << error_of(orphan);
+}

@@ -88,3 +88,46 @@ TEST(SequenceMetrics, PercentileInterpolatesBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(percentile({7}, 0.95), 7.0);
   EXPECT_DOUBLE_EQ(percentile({}, 0.95), 0.0);
 }
+
+TEST(SequenceMetrics, ConfusionsAndBurialAreNotFalseAlarms) {
+  using enum TruthKind;
+  auto confused = [](FrameResult f) {
+    f.other.other_cable_visible = true;
+    f.other.confused_with = "telecom";
+    return f;
+  };
+  auto buried = [](FrameResult f, bool on_line) {
+    f.other.burial = true;
+    f.other.on_buried_line = on_line;
+    return f;
+  };
+  auto crossing = [](FrameResult f) {
+    f.other.other_cable_visible = true;
+    return f;
+  };
+  const std::vector<FrameResult> frames = {
+      frame(0, visible, measured, true),             // correct
+      crossing(frame(1, visible, measured, true)),   // correct with the other cable in view: no confusion
+      confused(frame(2, visible, measured, false)),  // on the other cable: a miss and a confusion
+      confused(frame(3, absent, measured)),          // on the other cable with ours absent: a confusion
+      buried(frame(4, absent, held), true),          // held along the buried line
+      buried(frame(5, absent, measured), true),      // measured along it (a faint trace): still held through burial
+      buried(frame(6, absent, measured), false),     // off the line: a false alarm
+      buried(frame(7, absent, held), false),         // held off the line: held on absent
+      buried(frame(8, absent, none), true),          // nothing reported: a burial frame, not held
+      frame(9, absent, measured),                    // a plain false alarm
+  };
+  const SequenceMetrics m = compute_metrics(frames);
+  EXPECT_EQ(m.visible, 3);
+  EXPECT_EQ(m.correct, 2);
+  EXPECT_EQ(m.confusions, 2);
+  EXPECT_EQ(m.other_cable_frames, 3);
+  EXPECT_DOUBLE_EQ(*m.confusion_rate, 2.0 / 3.0);
+  EXPECT_EQ(m.absent, 7);
+  EXPECT_EQ(m.burial_frames, 5);
+  EXPECT_EQ(m.held_through_burial, 2) << "frame 8 reports nothing, so holds nothing";
+  EXPECT_DOUBLE_EQ(*m.held_through_burial_rate, 2.0 / 5.0);
+  EXPECT_EQ(m.false_alarms, 2) << "frames 6 and 9 only";
+  EXPECT_EQ(m.held_on_absent, 1);
+  EXPECT_DOUBLE_EQ(*m.false_alarm_rate, 2.0 / 7.0);
+}

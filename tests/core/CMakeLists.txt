@@ -24,6 +24,7 @@ murk_unit_test(camera_test camera_test.cpp murk::render)
 murk_unit_test(trajectory_test trajectory_test.cpp murk::render)
 murk_unit_test(renderer_test renderer_test.cpp murk::render murk::lightfield)
 murk_unit_test(frame_maker_test frame_maker_test.cpp murk::render murk::lightfield)
+murk_unit_test(survey_truth_test survey_truth_test.cpp murk::render murk::lightfield)
 murk_unit_test(peak_blur_test peak_blur_test.cpp murk::render)
 # Release only: the pins are this build's bytes (frame_pin_test.cpp says why).
 add_executable(frame_pin_test frame_pin_test.cpp)

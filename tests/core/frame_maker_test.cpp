@@ -97,6 +97,9 @@ TEST(RenderLoader, ReportsPathsOfBadValues) {
       {"trajectory: {frame_rate: 0, generator: {type: follow_cable}}", "trajectory.frame_rate"},
       {"camera: {bits: 12}\ntrajectory: {generator: {type: follow_cable}}", "camera.bits"},
       {"camera: {}\n", "trajectory"},
+      {"trajectory: {generator: {type: crossing_pass, angle_deg: 200}}", "trajectory.generator.angle_deg"},
+      {"trajectory: {generator: {type: crossing_pass, length: 0}}", "trajectory.generator.length"},
+      {"trajectory: {generator: {type: follow_cable, cable: \"\"}}", "trajectory.generator.cable"},
   };
   for (const auto& [yaml, path] : cases) {
     try {

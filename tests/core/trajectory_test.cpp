@@ -80,3 +80,29 @@ TEST(Trajectory, LawnmowerAndStraightPass) {
   EXPECT_NEAR(sp.end(), std::hypot(10.0, 4.0) / 0.5, 1e-12);
   EXPECT_NEAR(sp.at(sp.end() / 2).position.head<2>().norm(), 0.0, 1e-9);
 }
+
+TEST(Trajectory, FollowCableFollowsTheCableItIsGivenByIdBuriedStretchesIncluded) {
+  const auto s = scene::load_scene_string(R"(
+domain: {size: [20, 10, 4], origin: [-10, -5, 0]}
+water: {preset: coastal}
+objects:
+  - {type: cable, id: power, points: [[-8, -2, 0.05], [8, -2, 0.05]], curve: polyline, radius: 0.05, albedo: 0.1}
+  - {type: cable, id: telecom, points: [[-8, 2, 0.05], [8, 2, 0.05]], curve: polyline, radius: 0.05, albedo: 0.1,
+     burial: [[4, 0], [5, 0.3], [11, 0.3], [12, 0]]}
+)");
+  render::FollowCable o;
+  o.speed = 1.0;
+  o.cable = "telecom";
+  const render::Trajectory tr = render::follow_cable(s, o);
+  EXPECT_NEAR(tr.end() - tr.start(), 16.0, 1e-9) << "end to end, the buried 6 m too";
+  for (const Pose& p : tr.sample(2.0)) EXPECT_NEAR(p.position.y(), 2.0, 1e-9) << "at t=" << p.t;
+  o.cable = "";
+  EXPECT_NEAR(render::follow_cable(s, o).at(3.0).position.y(), -2.0, 1e-9) << "no id: the first cable";
+  o.cable = "gas";
+  try {
+    render::follow_cable(s, o);
+    ADD_FAILURE() << "followed a cable the scene does not have";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no cable \"gas\""), std::string::npos) << e.what();
+  }
+}
