@@ -1,5 +1,7 @@
 #include "murk/core/scene/scene_desc.h"
 
+#include <algorithm>
+
 #include "murk/core/scene/random.h"
 
 #include <Eigen/Geometry>
@@ -204,10 +206,15 @@ std::string summary(const SceneDesc& s) {
   for (const auto& o : s.objects) {
     os << "  object " << (o.name.empty() ? "" : o.name + " ");
     if (const auto* c = std::get_if<CableDesc>(&o.shape)) {
-      os << "cable: " << c->points.size() << " points ("
+      os << "cable" << (c->id.empty() ? "" : " " + c->id) << ": " << c->points.size() << " points ("
          << (c->curve == CurveKind::polyline ? "polyline" : "catmull_rom") << "), radius "
          << c->radius_m << " m";
       if (c->burial_m > 0) os << ", buried " << c->burial_m << " m";
+      if (!c->burial_profile.empty()) {
+        double deepest = 0.0;
+        for (const auto& b : c->burial_profile) deepest = std::max(deepest, b.depth_m);
+        os << ", burial profile of " << c->burial_profile.size() << " points to " << deepest << " m deep";
+      }
     } else if (const auto* b = std::get_if<BoxDesc>(&o.shape)) {
       os << "box " << vec(b->min) << " .. " << vec(b->max);
     } else if (const auto* r = std::get_if<RockDesc>(&o.shape)) {

@@ -15,6 +15,8 @@ murk_unit_test(sequence_metrics_test sequence_metrics_test.cpp murk::evaluation)
 murk_unit_test(sequence_evaluator_test sequence_evaluator_test.cpp murk_synthetic_frames)
 murk_unit_test(report_writer_test report_writer_test.cpp murk::evaluation nlohmann_json::nlohmann_json)
 murk_unit_test(campaign_test campaign_test.cpp murk::evaluation murk::scene)
+murk_unit_test(contrast_curve_test contrast_curve_test.cpp murk::evaluation)
+murk_unit_test(truth_contract_test truth_contract_test.cpp murk::evaluation murk::render)
 
 # murk-track on frames murk renders: solve -> render -> offline evaluation -> report, in order.
 set(client_volume ${CMAKE_CURRENT_BINARY_DIR}/client_coastal.murkvol)
@@ -32,7 +34,8 @@ set_tests_properties(client.track_offline PROPERTIES FIXTURES_REQUIRED client_fr
 add_test(NAME client.report_files COMMAND ${CMAKE_COMMAND} -E md5sum
          ${client_report}/summary.md ${client_report}/summary.json ${client_report}/sequences.csv
          ${client_report}/sequences/client_frames.json ${client_report}/sequences/client_frames.csv
-         ${client_report}/plots/detection_vs_water.png ${client_report}/plots/detection_vs_altitude.png)
+         ${client_report}/plots/detection_vs_water.png ${client_report}/plots/detection_vs_altitude.png
+         ${client_report}/plots/detection_vs_contrast.png)
 set_tests_properties(client.report_files PROPERTIES FIXTURES_REQUIRED client_report)
 add_test(NAME client.report_json_parses COMMAND /usr/bin/python3 -c
          "import json,sys; s=json.load(open(sys.argv[1])); assert s['overall']['visible'] >= 0, s"

@@ -35,14 +35,16 @@ TEST(Campaign, ExampleExpandsToEveryCombination) {
     return s.labels.water == "turbid_harbor" && s.labels.altitude_m == 5.0 && s.labels.trajectory == "cross";
   });
   ASSERT_NE(it, seqs.end());
-  EXPECT_EQ(it->name, "auv_survey-turbid_harbor-5m-cross-lamps-sensor");
+  EXPECT_EQ(it->name, "survey_line-turbid_harbor-5m-cross-lamps-sensor");
   const scene::SceneDesc sc = scene::load_scene_string(it->scene_yaml);
   EXPECT_DOUBLE_EQ(sc.vehicle.position.z(), 5.0);
   EXPECT_NE(it->scene_yaml.find("preset: turbid_harbor"), std::string::npos);
   const scene::RenderDesc rd = scene::load_render_string(it->render_yaml);
   EXPECT_DOUBLE_EQ(rd.trajectory.altitude, 5.0);
   EXPECT_DOUBLE_EQ(rd.camera.full_well_e, 10000.0);
-  EXPECT_EQ(rd.camera.seed, 3u);
+  EXPECT_EQ(rd.camera.seed, 3u) << "the campaign's noise seed";
+  EXPECT_EQ(rd.trajectory.kind, scene::TrajectoryKind::crossing_pass);
+  EXPECT_EQ(rd.trajectory.cable, "export");
 }
 
 TEST(Campaign, LightsChoicesTakeLampsAwayOrAddTheSun) {

@@ -10,6 +10,7 @@
 #include "murk/core/scene/scene_loader.h"
 #include "murk/core/scene/map_reader.h"
 #include "murk/core/scene/scene_archive.h"
+#include "murk/server/api/request_error.h"
 
 namespace murk::server {
 namespace {
@@ -157,6 +158,64 @@ TEST(Conversion, RichTypedSceneIsValid) {
   EXPECT_TRUE(spec.scene.plume.has_value());
   EXPECT_EQ(spec.settings.tolerance, 1e-3) << "the request's override wins over the scene's solver section";
   EXPECT_EQ(spec.settings.polar, 4);
+}
+
+TEST(Conversion, TypedBurialProfilesAndSectionsReadAsTheFile) {
+  const std::string head = "domain: {size: [10, 4, 3], origin: [-5, -2, 0]}\nwater: {preset: coastal}\nobjects:\n";
+  auto typed_scene = [](v1::CreateVolumeRequest& r) {
+    auto* s = r.mutable_scene();
+    s->mutable_domain()->mutable_size()->set_x(10);
+    s->mutable_domain()->mutable_size()->set_y(4);
+    s->mutable_domain()->mutable_size()->set_z(3);
+    s->mutable_domain()->mutable_origin()->set_x(-5);
+    s->mutable_domain()->mutable_origin()->set_y(-2);
+    s->mutable_water()->set_preset("coastal");
+    auto* c = s->add_objects()->mutable_cable();
+    c->set_radius(0.05);
+    c->mutable_albedo()->set_constant(0.05);
+    return c;
+  };
+  auto point = [](auto* p, double x) {
+    p->set_x(x);
+    p->set_z(0.05);
+  };
+  {
+    v1::CreateVolumeRequest r;
+    auto* c = typed_scene(r);
+    point(c->add_points(), -4);
+    point(c->add_points(), 4);
+    for (auto [s_m, d] : {std::pair{2.0, 0.0}, {3.0, 0.2}}) {
+      auto* b = c->add_burial_profile();
+      b->set_s_m(s_m);
+      b->set_depth_m(d);
+    }
+    const VolumeSpec typed = volume_spec(r, Limits{});
+    const VolumeSpec text = spec_of(head + "  - {type: cable, points: [[-4, 0, 0.05], [4, 0, 0.05]], radius: 0.05, "
+                                           "albedo: 0.05, burial: [[2, 0], [3, 0.2]]}\n");
+    EXPECT_EQ(std::get<scene::CableDesc>(typed.scene.objects.at(0).shape).burial_profile.size(), 2u);
+    EXPECT_EQ(typed.id, text.id) << "burial_profile is the file's burial list";
+    c->set_burial(0.1);
+    try {
+      volume_spec(r, Limits{});
+      ADD_FAILURE() << "both burial forms accepted";
+    } catch (const RequestError& e) {
+      EXPECT_NE(std::string(e.what()).find("burial or burial_profile, not both"), std::string::npos) << e.what();
+    }
+  }
+  {
+    v1::CreateVolumeRequest r;
+    auto* c = typed_scene(r);
+    auto* first = c->add_sections();
+    point(first->add_points(), -4);
+    point(first->add_points(), 0);
+    auto* second = c->add_sections();
+    point(second->add_points(), 4);
+    second->set_burial(0.1);
+    const VolumeSpec typed = volume_spec(r, Limits{});
+    const VolumeSpec text = spec_of(head + "  - {type: cable, radius: 0.05, albedo: 0.05, sections: "
+                                           "[{points: [[-4, 0, 0.05], [0, 0, 0.05]]}, {points: [[4, 0, 0.05]], burial: 0.1}]}\n");
+    EXPECT_EQ(typed.id, text.id) << "sections, typed or as text";
+  }
 }
 
 }  // namespace
