@@ -120,7 +120,10 @@ void make_cable_truth(const scene::SceneDesc& s, int followed_object, const Trut
     };
     for (std::size_t i = 0; i < route.points.size(); ++i) {
       const Eigen::Vector3d p = route.sunk(i);
-      const auto px = in.camera->project(camera_from_world * (p - in.camera_position));
+      // Where the line is drawn: the cable's centre, or where it lies under
+      // the sand the seabed above it (where a survey marks a buried line).
+      const Eigen::Vector3d drawn(p.x(), p.y(), std::max(p.z(), seabed_z));
+      const auto px = in.camera->project(camera_from_world * (drawn - in.camera_position));
       const bool inside = px && px->x() >= 0 && px->y() >= 0 && px->x() < w && px->y() < h;
       bool seen = false;
       if (inside)

@@ -25,7 +25,8 @@ namespace murk::render {
 inline constexpr int kTruthVersion = 2;
 
 // A stretch of one cable's centreline inside the image: its points in order
-// along the cable (distorted pixels), its arc length range, how it lies, and
+// along the cable (distorted pixels: the cable's centre, or the seabed above
+// it where the centre lies under the sand), its arc length range, how it lies, and
 // whether the rays through those points end on it (false: buried, or hidden
 // behind another object).
 struct CableRun {
