@@ -186,6 +186,11 @@ TEST(Server, CreateWatchRenderEqualsMurkRender) {
       image::decode_float_image(image::Bytes(f1.image().data().begin(), f1.image().data().end()), "exr");
   EXPECT_EQ(exr.channel_names.size(), 11u);
   EXPECT_FALSE(f1.truth().mask_png().empty());
+  EXPECT_FALSE(f1.truth().labels_png().empty());
+  EXPECT_EQ(f1.truth().truth_version(), 2);
+  ASSERT_EQ(f1.truth().cables_size(), 1) << "the scene's one cable";
+  EXPECT_EQ(f1.truth().followed_label(), 1);
+  EXPECT_EQ(f1.truth().followed_cable(), f1.truth().cables(0).id());
   const auto stats = c.stats();
   EXPECT_EQ(stats.frames_rendered(), 4);
   EXPECT_EQ(stats.solves_completed(), 1);
