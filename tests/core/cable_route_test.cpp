@@ -142,3 +142,13 @@ TEST(CableRoute, CablesAreFoundByIdInSceneOrder) {
   EXPECT_EQ(find_cable(s, "telecom"), 2);
   EXPECT_EQ(find_cable(s, "gas"), -1);
 }
+
+TEST(CableRoute, AScenesCablesFitAnEightBitLabel) {
+  std::string many;
+  for (int k = 0; k < 256; ++k)
+    many += "  - {type: cable, points: [[-8, 0, 0.05], [8, 0, 0.05]], radius: 0.05, albedo: 0.1}\n";
+  const auto e = errors_of(many);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].path, "objects[255]");
+  EXPECT_NE(e[0].message.find("at most 255"), std::string::npos) << e[0].message;
+}
