@@ -78,8 +78,8 @@ evaluation::FrameTruth truth_of(const v1::RenderedFrame& f) {
   t.camera_position = {g.camera_position().x(), g.camera_position().y(), g.camera_position().z()};
   const auto& v = g.world_from_vehicle();
   t.world_from_vehicle_wxyz = {v.w(), v.x(), v.y(), v.z()};
-  const auto& c = g.world_from_camera();
-  t.world_from_camera_wxyz = {c.w(), c.x(), c.y(), c.z()};
+  const auto& q = g.world_from_camera();
+  t.world_from_camera_wxyz = {q.w(), q.x(), q.y(), q.z()};
   const auto& k = g.intrinsics();
   t.intrinsics.width = k.width();
   t.intrinsics.height = k.height();

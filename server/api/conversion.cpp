@@ -247,13 +247,13 @@ void truth_to_proto(const render::Frame& f, const FrameFormat& format, v1::Groun
       }
     }
     if (c.contrast) {
-      auto* k = ct->mutable_contrast();
-      k->set_contrast_to_noise(c.contrast->contrast_to_noise);
-      k->set_cable_level(c.contrast->cable_level);
-      k->set_seabed_level(c.contrast->seabed_level);
-      k->set_noise(c.contrast->noise);
-      k->set_cable_pixels(c.contrast->cable_pixels);
-      k->set_seabed_pixels(c.contrast->seabed_pixels);
+      auto* contrast = ct->mutable_contrast();
+      contrast->set_contrast_to_noise(c.contrast->contrast_to_noise);
+      contrast->set_cable_level(c.contrast->cable_level);
+      contrast->set_seabed_level(c.contrast->seabed_level);
+      contrast->set_noise(c.contrast->noise);
+      contrast->set_cable_pixels(c.contrast->cable_pixels);
+      contrast->set_seabed_pixels(c.contrast->seabed_pixels);
     }
   }
   if (format.include_mask) {

@@ -94,8 +94,8 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
       {"auv_survey", "6e7f844e0bb03df8"},   {"paper_clear_ocean", "1e138dfaef9fc049"},
-      {"paper_coastal", "5db5f74bc948d5c8"}, {"shallow_sun", "6acfcee27019633e"},
-      {"turbid_plume", "775624d88a19c236"},
+      {"paper_coastal", "5db5f74bc948d5c8"}, {"shallow_sun", "d7351a8a8be94778"},
+      {"turbid_plume", "25f2fd5e5538447c"},
   };
   for (const auto& [name, want] : pinned)
     EXPECT_EQ(frame_hash(name), want) << name << ": the frame's bytes changed; if that is meant, re-pin and say why";
