@@ -1,6 +1,7 @@
 """murk_client against live murk-server processes: frames and their types, the truth against
-OpenCV's camera model, errors and their codes, cancellation seen in the server's stats, deadlines,
-retries, the token and TLS."""
+OpenCV's camera model, every cable's truth on a multi-cable scene (ids, labels, the label image,
+runs against the scene's geometry, confusions and held-through-burial scored on it), errors and
+their codes, cancellation seen in the server's stats, deadlines, retries, the token and TLS."""
 
 import os
 import socket
@@ -16,7 +17,9 @@ import numpy as np
 
 import murk_client
 from murk_client import Client
-from server_process import ServerProcess, data
+from murk_client.evaluation import SequenceScore, score_frame, undistort_points
+from murk_client.truth import BURIED, EXPOSED, PARTLY_COVERED
+from server_process import SOURCE_DIR, ServerProcess, data
 
 # tests/data/small_coastal.yaml as a dict: the same content, so the same volume.
 CABLE = np.array([[-2.0, 0.0, 0.05], [2.0, 0.3, 0.05]])
@@ -198,6 +201,159 @@ class TruthAgainstOpenCV(unittest.TestCase):
         np.testing.assert_allclose(r[:, 2], [0, 0, -1], atol=1e-9, err_msg="tilt 90: the optical axis points down")
         np.testing.assert_allclose(t.camera_from_world @ t.pose, np.eye(4), atol=1e-12)
         self.assertAlmostEqual(t.K[0, 2], t.intrinsics.cx - 0.5, msg="OpenCV's pixel centres")
+
+
+# scenes/survey_line.yaml: the export cable (label 1) exposed, buried 2 m (x from -1 to 1), exposed,
+# crossed near x = 3 by the telecom cable (label 2), a straight polyline at these points.
+SURVEY = os.path.join(SOURCE_DIR, "scenes", "survey_line.yaml")
+TELECOM = np.array([[2.0, -4.0, 0.03], [4.0, 4.0, 0.03]])
+# Small frames of a pure Brown-Conrady camera (as DISTORTED): the truth is geometry, so the
+# coarsest solve serves.
+SURVEY_CAMERA = {"width": 96, "height": 72, "fov_deg": 70, "tilt_deg": 90, "flat_port": False,
+                 "distortion": {"k1": -0.1, "k2": 0.02}}
+# Along the export cable from x = -2 to 4 at 2 m: exposed, into and out of the burial, the crossing.
+ALONG = {"camera": SURVEY_CAMERA, "trajectory": {"frame_rate": 1, "generator": {
+    "type": "straight_pass", "from": [-2, 0], "to": [4, 0], "altitude": 2.0, "speed": 1.0}}}
+# Over the middle of the buried stretch at 1 m: nothing of the export cable is seen.
+OVER_BURIAL = {"camera": SURVEY_CAMERA, "trajectory": {"frame_rate": 1, "generator": {
+    "type": "straight_pass", "from": [-0.5, 0], "to": [0, 0], "altitude": 1.0, "speed": 0.5}}}
+# Following the telecom cable by its id: it is the followed cable, not the scene's first.
+FOLLOW_TELECOM = {"camera": SURVEY_CAMERA, "trajectory": {"frame_rate": 1, "duration_s": 2, "generator": {
+    "type": "follow_cable", "cable": "telecom", "altitude": 2.0, "speed": 1.0}}}
+
+
+def seen_points(cable):
+    """The points of a cable's seen runs, in order. A run starts at the last point of the one before
+    (where it does not leave the image): that joint is the earlier run's point (after a seen run,
+    already counted; after an unseen one, unseen), so it is left out of the later run."""
+    out = []
+    for j, r in enumerate(cable.runs):
+        if not r.seen:
+            continue
+        joint = j > 0 and np.array_equal(cable.runs[j - 1].points[-1], r.points[0])
+        out.append(r.points[1:] if joint else r.points)
+    return np.concatenate(out) if out else np.zeros((0, 2))
+
+
+class MultiCableTruth(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        with Client(server.address) as c:
+            v = c.wait_solved(c.create_volume(SURVEY, quality="fast", grid=(12, 8, 5)), timeout=300)
+            cls.along = list(c.render(v, ALONG, include_mask=True))
+            cls.burial = list(c.render(v, OVER_BURIAL, include_mask=True))
+            cls.telecom = list(c.render(v, FOLLOW_TELECOM, include_mask=True))
+
+    def test_each_cable_carries_its_own_id_and_label_and_the_followed_one_is_named(self):
+        for frames, followed in ((self.along, ("export", 1)), (self.burial, ("export", 1)),
+                                 (self.telecom, ("telecom", 2))):
+            self.assertGreater(len(frames), 1)
+            for f in frames:
+                t = f.truth
+                self.assertEqual(t.truth_version, 2)
+                self.assertEqual([(c.id, c.label) for c in t.cables], [("export", 1), ("telecom", 2)],
+                                 "every cable, in the scene's order, labelled from 1")
+                self.assertEqual((t.followed_cable, t.followed_label), followed, f"frame {f.index}")
+                self.assertIs(t.followed(), t.cable(followed[0]))
+                # The version-1 fields are the followed cable's: its seen runs, joints left out.
+                np.testing.assert_array_equal(seen_points(t.followed()), t.centreline_points(),
+                                              f"frame {f.index}: the centreline is {followed[0]}'s seen line")
+                self.assertEqual(t.cable_visible, t.followed().visible)
+
+    def test_the_label_image_marks_each_cable_with_its_label(self):
+        in_view = set()
+        for f in self.along + self.burial + self.telecom:
+            t = f.truth
+            self.assertEqual((t.labels.shape, t.labels.dtype), ((72, 96), np.uint8))
+            self.assertLessEqual(set(np.unique(t.labels).tolist()), {0, 1, 2}, "only the cables' labels")
+            np.testing.assert_array_equal(t.mask, np.where(t.labels == t.followed_label, 255, 0),
+                                          "the mask is the followed cable's label")
+            for c in t.cables:
+                on = t.labels == c.label
+                in_view |= {c.id} if on.any() else set()
+                self.assertEqual(c.visible, any(r.seen for r in c.runs), f"frame {f.index} {c.id}")
+                if c.visible:
+                    self.assertTrue(on.any(), f"frame {f.index}: {c.id} is seen, so it has pixels")
+                # Each seen point's pixel or one beside it is the cable's own label (as the mask test).
+                for x, y in seen_points(c):
+                    i, j = int(round(y)), int(round(x))
+                    self.assertTrue(on[max(i - 1, 0):i + 2, max(j - 1, 0):j + 2].any(),
+                                    f"frame {f.index}: {c.id}'s point ({x:.2f}, {y:.2f}) is off label {c.label}")
+                if c.contrast:
+                    k = c.contrast
+                    self.assertEqual(k.cable_pixels, int(on.sum()), "the cable's level is over its labelled pixels")
+                    self.assertAlmostEqual(k.contrast_to_noise, abs(k.seabed_level - k.cable_level) / k.noise,
+                                           delta=1e-9 * k.contrast_to_noise, msg="CNR = |seabed - cable| / noise")
+        self.assertEqual(in_view, {"export", "telecom"}, "both cables are in some frame")
+
+    def test_runs_are_the_scenes_cables_with_their_arc_lengths_and_cover(self):
+        # The telecom cable is one straight span: a run's ends are the projections of the points at
+        # its arc lengths along it, and undistorted its points lie on the pinhole image of the
+        # line (1e-6 px: double precision through the rotation vector; a slip of a sample is far more).
+        d = (TELECOM[1] - TELECOM[0]) / np.linalg.norm(TELECOM[1] - TELECOM[0])
+        runs = 0
+        for f in self.along + self.telecom:
+            t = f.truth
+            rvec, tvec = t.rvec_tvec
+            a, b = cv2.projectPoints(TELECOM, rvec, tvec, t.K, np.zeros(5))[0].reshape(-1, 2)
+            normal = np.array([a[1] - b[1], b[0] - a[0]]) / np.linalg.norm(b - a)
+            for r in t.cable("telecom").runs:
+                runs += 1
+                ends = TELECOM[0] + np.outer([r.s_begin_m, r.s_end_m], d)
+                projected = cv2.projectPoints(ends, rvec, tvec, t.K, t.dist)[0].reshape(-1, 2)
+                np.testing.assert_allclose(projected, r.points[[0, -1]], atol=1e-6, err_msg=f"frame {f.index}")
+                off_line = np.abs((undistort_points(r.points, t.K, t.dist) - a) @ normal)
+                self.assertLess(off_line.max(), 1e-6, f"frame {f.index}")
+        self.assertGreater(runs, 2, "the telecom cable is in several frames")
+        covers = set()
+        for f in self.along:
+            runs = f.truth.cable("export").runs
+            covers |= {r.cover for r in runs}
+            for p, q in zip(runs, runs[1:]):
+                if np.array_equal(p.points[-1], q.points[0]):
+                    self.assertEqual(p.s_end_m, q.s_begin_m, "a run starts where the one before ends")
+                self.assertNotEqual((p.cover, p.seen), (q.cover, q.seen), "a run breaks where cover or seen changes")
+            self.assertTrue(all(r.s_end_m > r.s_begin_m for r in runs), "in order along the cable")
+        self.assertEqual(covers, {EXPOSED, PARTLY_COVERED, BURIED}, "the pass goes into and out of the burial")
+        for f in self.burial:
+            t = f.truth
+            self.assertFalse(t.cable_visible)
+            self.assertFalse((t.labels == 1).any(), "nothing of the export cable is seen")
+            self.assertTrue(t.cable("export").runs, "but its buried line is stated")
+            self.assertEqual({(r.cover, r.seen) for r in t.cable("export").runs}, {(BURIED, False)})
+
+    def test_confusions_and_held_through_burial_are_scored_on_the_servers_truth(self):
+        # murk-track's definitions (docs/evaluation.md): a centreline on the telecom cable's line
+        # while the export cable is followed is a confusion and a miss; one held along the
+        # buried line where nothing of it is seen is held through burial, not a false alarm.
+        confused, found = SequenceScore(), SequenceScore()
+        for f in self.along:
+            t = f.truth
+            telecom = t.cable("telecom").seen_runs()
+            if not telecom:
+                continue
+            on_telecom = max(telecom, key=len)
+            r = score_frame(t, on_telecom)
+            confused.add_frame(r)
+            self.assertEqual(r.other.confused_with, "telecom", f"frame {f.index}")
+            found.add_frame(score_frame(t, max(t.centreline, key=len)))
+        self.assertGreater(confused.visible, 0, "the crossing is in the pass")
+        self.assertEqual((confused.confusions, confused.correct, confused.false_alarms), (confused.visible, 0, 0))
+        self.assertEqual(confused.confusion_rate, 1.0)
+        self.assertEqual((found.correct, found.confusions), (found.visible, 0), "the export cable's own line is found")
+        self.assertEqual(found.other_cable_frames, found.visible, "with the telecom cable in view")
+        held, off = SequenceScore(), SequenceScore()
+        for f in self.burial:
+            t = f.truth
+            line = np.concatenate(t.cable("export").runs_of(BURIED))
+            held.add_frame(score_frame(t, line, held=True))
+            # A fifth of the width to its side: beyond the 5 % offset tolerance.
+            chord = line[-1] - line[0]
+            side = np.array([-chord[1], chord[0]]) / np.linalg.norm(chord)
+            off.add_frame(score_frame(t, line + 0.2 * t.width * side, detected=True))
+        self.assertEqual((held.absent, held.burial_frames, held.held_through_burial), (2, 2, 2))
+        self.assertEqual((held.false_alarms, held.held_on_absent, held.held_through_burial_rate), (0, 0, 1.0))
+        self.assertEqual((off.burial_frames, off.held_through_burial, off.false_alarms), (2, 0, 2))
 
 
 class Errors(unittest.TestCase):
