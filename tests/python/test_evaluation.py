@@ -117,6 +117,14 @@ class OtherCables(unittest.TestCase):
         self.assertEqual(match_others(t, match_frame(t, on_ours), on_ours).confused_with, "", "the followed cable found")
         t.cables[1].id = ""
         self.assertEqual(match_others(t, m, on_other).confused_with, "label 2", "a cable without an id")
+        # Beside ours, 10 px away: a line within tolerance of both finds the followed one, no confusion.
+        t.cables[1].runs[0].points = vertical(110, 0, 200)
+        between = vertical(105, 0, 200, 2)
+        m = match_frame(t, between)
+        self.assertTrue(m.correct)
+        o = match_others(t, m, between)
+        self.assertTrue(o.other_cable_visible)
+        self.assertEqual(o.confused_with, "", "correct for the followed cable: not a confusion")
 
     def test_a_held_track_on_the_buried_line_is_held_through_burial(self):
         t = two_cables(False)

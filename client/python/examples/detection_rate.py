@@ -2,7 +2,9 @@
 """Run your own cable detector over a campaign-like loop (waters x altitudes, as murk-track
 campaign does) and score it against murk's truth with murk-track's definition of a correct
 detection (docs/evaluation.md): detection rate = correct / visible frames, false-alarm rate =
-absent frames with a detection / absent frames.
+absent frames with a detection on no cable's line / absent frames; with several cables in the
+scene (scenes/survey_line.yaml), confusions (a detection of another cable) and frames held
+through burial (a detection on the followed cable's buried line) are counted too.
 
     detection_rate.py [--server 127.0.0.1:50051] [--scene scenes/auv_survey.yaml]
                       [--render scenes/render/survey_follow_cable.yaml]
@@ -23,7 +25,7 @@ import numpy as np
 import yaml
 
 from murk_client import Client, MurkError
-from murk_client.evaluation import MatchTolerance, SequenceScore, match_frame
+from murk_client.evaluation import MatchTolerance, SequenceScore, score_frame
 
 
 def detect(image, K, dist):
@@ -96,12 +98,15 @@ def main():
             score = SequenceScore()
             for frame in client.render(volume, render, max_frames=a.max_frames):
                 detection = detect(frame.image, frame.truth.K, frame.truth.dist)
-                score.add(match_frame(frame.truth, detection, tol), detection is not None)
+                score.add_frame(score_frame(frame.truth, detection, tol))
             total.merge(score)
             print(f"{labels['water']:<15} {labels['altitude_m']:>7.1f}m {len(score.matches):>6} {score.visible:>7} "
                   f"{score.detection_rate:>9.3f} {score.false_alarm_rate:>12.3f}")
     print(f"detection rate {total.detection_rate:.3f} ({total.correct} of {total.visible} frames with a visible "
           f"cable), false-alarm rate {total.false_alarm_rate:.3f} ({total.false_alarms} of {total.absent})")
+    if total.other_cable_frames or total.burial_frames:
+        print(f"confusions {total.confusions} of {total.other_cable_frames} frames with another cable in view, "
+              f"held through burial {total.held_through_burial} of {total.burial_frames} burial frames")
 
 
 if __name__ == "__main__":
