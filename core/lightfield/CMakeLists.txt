@@ -6,6 +6,7 @@ add_library(murk_lightfield
   clearance.cpp
   in_scattering.cpp
   lamp_veil.cpp
+  sun_veil.cpp
   surfaces.cpp
   probe.cpp)
 add_library(murk::lightfield ALIAS murk_lightfield)

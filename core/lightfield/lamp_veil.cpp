@@ -234,6 +234,7 @@ TauGrid lamp_tau_grid(const LightField::Shared& s, const Vec3& lamp, bool corner
 
 void add_veil(const LightField::Shared& sh, const LightField::Pose& pose, const Ray& ray,
               const TauTrack& track, InScattered into, VeilQuery query) {
+  if (!query.lamp) add_sun_veil(sh, pose, ray, into, query.phase);
   if (pose.veil_lamps.empty()) return;
   const VeilIntegrator veil{
       sh, pose, query.phase == VeilPhase::truncated ? sh.phase_truncated.data() : sh.phase.data(),
@@ -257,7 +258,7 @@ using detail::VeilPhase;
 
 void LightField::add_lamp_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
                                std::span<float> out, std::span<float> rate) const {
-  if (pose_->veil_lamps.empty()) return;
+  if (pose_->veil_lamps.empty() && !shared_->sun_split) return;
   track_ray(*shared_, p, d, t, ray_track);
   add_veil(*shared_, *pose_, {p, d, t}, ray_track,
            {out.data(), rate.empty() ? nullptr : rate.data()});

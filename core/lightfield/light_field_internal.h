@@ -165,7 +165,7 @@ struct TauTrack {
 
 struct LightField::Shared {
   scene::SceneDesc scene;  // a copy: a field outlives the volume it was made from
-  bool split = false, world_split = false;
+  bool split = false, world_split = false, sun_split = false;
   solver::Grid grid;
   scene::Boundaries bounds;
   scene::ObjectSet objects;
@@ -411,6 +411,11 @@ void add_stored(const LightField::Shared& sh, const LightField::Pose& pose, cons
 // optical depth along the ray in varying water (from add_stored or track_ray).
 void add_veil(const LightField::Shared& sh, const LightField::Pose& pose, const Ray& ray,
               const TauTrack& track, InScattered into, VeilQuery query = {});
+
+// Adds the sun's first scattering along the ray in a volume with sun_split
+// (sun_veil.cpp); add_veil calls it for a query of every veil lamp.
+void add_sun_veil(const LightField::Shared& sh, const LightField::Pose& pose, const Ray& ray, InScattered into,
+                  VeilPhase phase);
 
 // The optical depth along the ray, for the veil in varying water.
 void track_ray(const LightField::Shared& sh, const Vec3& p, const Vec3& d, double t,

@@ -40,8 +40,12 @@ ProbeResult LightField::probe(const Eigen::Vector3d& p,
   };
   // o.omega is where the light comes from; it travels along -o.omega. First
   // the stored sources and the surfaces.
+  // The sun's first scattering (sun_split) with the truncated phase functions,
+  // as the solve scattered: its cut peak travels with the direct beam.
   for (const auto& o : q.ordinates) {
-    radiance_into(p, o.omega, 0, false, std::span<float>(l, std::size_t(shared_->stride)), nullptr);
+    RayStop stop;
+    radiance_into(p, o.omega, 0, false, std::span<float>(l, std::size_t(shared_->stride)), &stop);
+    detail::add_sun_veil(*shared_, *pose_, {p, o.omega, stop.t}, {l, nullptr}, detail::VeilPhase::truncated);
     add(o.omega, o.weight);
   }
   // Then each veiled lamp's first scattering, on a set whose pole points at

@@ -45,6 +45,7 @@ LightField::Shared::Shared(const solver::SolvedVolume& v)
     : scene(v.scene),
       split(v.vehicle_split),
       world_split(v.world_split),
+      sun_split(v.sun_split),
       grid(v.grid),
       bounds(scene::boundaries_of(v.scene.domain)),
       objects(v.scene),

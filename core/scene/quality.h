@@ -11,6 +11,10 @@ namespace murk::scene {
 struct QualityPreset {
   // The solve.
   int grid_long_axis = 24;  // voxels along the domain's longest axis (the others in proportion)
+  // Finer where the water is optically thick: no voxel deeper than this
+  // (K' times its side) on any axis, within the voxel budget (docs/solver.md).
+  double voxel_optical_depth = 0.25;
+  double max_voxels = 2.5e5;
   int sn_order = 8;         // level-symmetric S_N
   int sh_order = 1;
   double tolerance = 1e-4;

@@ -251,6 +251,7 @@ std::string summary(const SceneDesc& s) {
   if (s.solver.tolerance) os << ", tolerance " << *s.solver.tolerance;
   if (s.solver.max_orders) os << ", max orders " << *s.solver.max_orders;
   if (s.solver.delta_m) os << ", delta-M " << (*s.solver.delta_m ? "on" : "off");
+  if (s.solver.voxel_optical_depth) os << ", voxel optical depth " << *s.solver.voxel_optical_depth;
   os << '\n';
   return os.str();
 }

@@ -269,10 +269,14 @@ struct SolverDesc {
   std::optional<double> tolerance;
   std::optional<int> max_orders;
   std::optional<bool> delta_m;
+  // The largest optical depth (scaled extinction K' times the voxel's side)
+  // the planner lets a voxel have, on every axis (docs/solver.md, the grid).
+  std::optional<double> voxel_optical_depth;
 
   template <class A, class Self>
   static void fields(A& a, Self& s) {
-    a(s.quality, s.grid, s.quadrature, s.sn_order, s.polar, s.azimuthal, s.sh_order, s.tolerance, s.max_orders, s.delta_m);
+    a(s.quality, s.grid, s.quadrature, s.sn_order, s.polar, s.azimuthal, s.sh_order, s.tolerance, s.max_orders, s.delta_m,
+      s.voxel_optical_depth);
   }
 };
 

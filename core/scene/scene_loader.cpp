@@ -1177,6 +1177,9 @@ void Loader::solver(MapReader& top, SceneDesc& s) {
     if (check_range(*v, Range::closed(1, 100000), m.path("max_orders"), d_)) sv.max_orders = *v;
   }
   if (auto v = m.boolean("delta_m")) sv.delta_m = *v;
+  if (auto v = m.number("voxel_optical_depth")) {
+    if (check_range(*v, Range::open_closed(0.0, 10.0), m.path("voxel_optical_depth"), d_)) sv.voxel_optical_depth = *v;
+  }
   m.finish();
 }
 

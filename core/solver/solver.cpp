@@ -33,27 +33,67 @@ std::string fmt(double v, int precision = 3) {
 }
 }  // namespace
 
+namespace {
+
+// The largest delta-M scaled extinction K' of the scene's water over its
+// bands, on a grid (depth layers and plumes vary by voxel).
+double max_extinction(const scene::SceneDesc& scene, const Grid& g, int sh_order, bool delta_m) {
+  double k = 0.0;
+  for (const auto& m : build_media(scene, g, {sh_order, delta_m}))
+    for (double v : m.sigma_t) k = std::max(k, v);
+  return k;
+}
+
+// The grid: the preset's count along the longest axis (the others in
+// proportion), refined on each axis until no voxel is optically deeper than
+// the target, within the preset's voxel budget. The step scheme's error grows
+// with a voxel's optical depth (docs/validation.md), whatever the domain's size.
+void plan_grid(const scene::SceneDesc& scene, const scene::QualityPreset& preset, SolverSettings& s) {
+  const Eigen::Vector3d size = scene.domain.size();
+  std::array<int, 3> base{};
+  for (int a = 0; a < 3; ++a)
+    base[a] = std::max(1, static_cast<int>(std::lround(preset.grid_long_axis * size[a] / size.maxCoeff())));
+  Grid g;
+  g.nx = base[0], g.ny = base[1], g.nz = base[2];
+  g.origin = scene.domain.min;
+  g.voxel = size.cwiseQuotient(Eigen::Vector3d(g.nx, g.ny, g.nz));
+  s.extinction_max = max_extinction(scene, g, s.sh_order, s.delta_m);
+  s.voxel_optical_depth_target = scene.solver.voxel_optical_depth.value_or(preset.voxel_optical_depth);
+  std::array<double, 3> want{};
+  double product = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    want[a] = std::max<double>(base[a], std::ceil(size[a] * s.extinction_max / s.voxel_optical_depth_target));
+    product *= want[a];
+  }
+  const double shrink = product > preset.max_voxels ? std::cbrt(preset.max_voxels / product) : 1.0;
+  s.grid_budget_bound = shrink < 1.0;
+  for (int a = 0; a < 3; ++a)
+    s.grid[a] = std::clamp(static_cast<int>(std::max<double>(base[a], std::floor(want[a] * shrink))), 1, 1024);
+}
+
+}  // namespace
+
 SolverSettings resolve_settings(const scene::SceneDesc& scene) {
   SolverSettings s;
   const auto& sv = scene.solver;
   const scene::QualityPreset& preset = scene::quality_preset(sv.quality);
-  const int n_long = preset.grid_long_axis;
   s.sn_order = preset.sn_order;
   s.sh_order = preset.sh_order;
   s.tolerance = preset.tolerance;
   s.max_orders = preset.max_orders;
+  if (sv.sh_order) s.sh_order = *sv.sh_order;
+  if (sv.delta_m) s.delta_m = *sv.delta_m;
+  plan_grid(scene, preset, s);
+  if (sv.grid) s.grid = *sv.grid;
   const Eigen::Vector3d size = scene.domain.size();
   for (int a = 0; a < 3; ++a)
-    s.grid[a] = std::max(1, static_cast<int>(std::lround(n_long * size[a] / size.maxCoeff())));
-  if (sv.grid) s.grid = *sv.grid;
+    s.voxel_optical_depth = std::max(s.voxel_optical_depth, s.extinction_max * size[a] / s.grid[a]);
   if (sv.quadrature) s.quadrature = *sv.quadrature;
   if (sv.sn_order) s.sn_order = *sv.sn_order;
   if (sv.polar) s.polar = *sv.polar;
   if (sv.azimuthal) s.azimuthal = *sv.azimuthal;
-  if (sv.sh_order) s.sh_order = *sv.sh_order;
   if (sv.tolerance) s.tolerance = *sv.tolerance;
   if (sv.max_orders) s.max_orders = *sv.max_orders;
-  if (sv.delta_m) s.delta_m = *sv.delta_m;
   return s;
 }
 
@@ -295,6 +335,21 @@ void set_up(Context& ctx, const scene::SceneDesc& scene, const SolverSettings& s
   report.media_seconds = seconds_since(t_phase);
 }
 
+// Why the grid is what it is (plan_grid).
+void report_grid(const SolverSettings& s, SolveReport& report) {
+  std::ostringstream why;
+  why.precision(3);
+  why << "the water's largest K' is " << s.extinction_max << " 1/m; voxels at most " << s.voxel_optical_depth_target
+      << " optical depths deep";
+  std::ostringstream effect;
+  effect.precision(3);
+  effect << "the deepest voxel is " << s.voxel_optical_depth << " optical depths";
+  if (s.grid_budget_bound)
+    effect << ": the preset's voxel budget stopped the grid short of the target, so the error may exceed the "
+              "preset's (set solver.grid or a higher quality)";
+  report.decisions.push_back({"grid", why.str(), effect.str()});
+}
+
 bool is_vehicle_lamp(const scene::LightDesc& l) {
   const auto* lamp = std::get_if<scene::LampDesc>(&l.light);
   return lamp && lamp->mount == scene::Mount::vehicle;
@@ -303,6 +358,7 @@ bool is_world_lamp(const scene::LightDesc& l) {
   const auto* lamp = std::get_if<scene::LampDesc>(&l.light);
   return lamp && lamp->mount == scene::Mount::world;
 }
+bool is_sun(const scene::LightDesc& l) { return std::holds_alternative<scene::SunDesc>(l.light); }
 
 // Which lights frames take apart: the vehicle lamps (solved apart, moved
 // with the vehicle) and the world lamps' first scattering (the veil).
@@ -314,6 +370,19 @@ void decide_splits(const Context& ctx, const scene::SceneDesc& scene, SolvedVolu
   const bool world_lamps = std::any_of(scene.lights.begin(), scene.lights.end(), is_world_lamp);
   const bool periodic = ctx.bounds.periodic_x || ctx.bounds.periodic_y;
   vol.world_split = ctx.settings.split_world_lamps && world_lamps && !periodic;
+  // The sun's first scattering along a ray has a closed form in uniform water;
+  // in water that varies it stays in the solve.
+  const bool sun = std::any_of(scene.lights.begin(), scene.lights.end(), is_sun);
+  const bool uniform = ctx.media.front().stride == 0;
+  vol.sun_split = ctx.settings.split_sun && sun && uniform;
+  if (sun && ctx.settings.split_sun)
+    report.decisions.push_back(
+        vol.sun_split
+            ? Decision{"sun", "a camera sees its first scattering at every angle of the phase function, which SH order " +
+                                  std::to_string(ctx.settings.sh_order) + " truncates",
+                       "frames compute it along each ray with the exact phase function; the volume stores orders >= 2"}
+            : Decision{"sun", "the water varies", "its first scattering stays in the solve (SH order " +
+                                                        std::to_string(ctx.settings.sh_order) + ")"});
   if (world_lamps && ctx.settings.split_world_lamps)
     report.decisions.push_back(
         vol.world_split
@@ -337,7 +406,8 @@ void load_light_sets(Context& ctx, const scene::SceneDesc& scene, const SolvedVo
     LightSet set{load_direct(sc, ctx.grid, ctx.bounds, ctx.media, objects, load_options), vehicle, sky, {}};
     // One entry per direct load: lamps and suns have one, the sky none.
     for (const auto& l : sc.lights)
-      if (!std::holds_alternative<scene::SkyDesc>(l.light)) set.veiled.push_back(vol.world_split && is_world_lamp(l));
+      if (!std::holds_alternative<scene::SkyDesc>(l.light))
+        set.veiled.push_back((vol.world_split && is_world_lamp(l)) || (vol.sun_split && is_sun(l)));
     if (set.veiled.size() != set.direct.lights.size()) throw std::logic_error("solve: light loads out of step");
     return set;
   };
@@ -432,6 +502,7 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const SolverSettings& setti
   ctx.control = &control;
   ctx.t0 = t0;
   set_up(ctx, scene, settings, report);
+  report_grid(ctx.settings, report);
   decide_splits(ctx, scene, vol, report);
   load_light_sets(ctx, scene, vol, report);
   plan(ctx, report);

@@ -31,6 +31,12 @@ struct SolverSettings {
   int threads = 0;         // 0: all cores
   int rays_per_patch = 4;  // direct-light rays per boundary cell, per axis
   bool plan = true;        // let the planner skip what the scene does not need
+  // What set the grid (resolve_settings): the largest scaled extinction K' of
+  // the water (1/m, any band and voxel), the voxel optical depth asked for,
+  // the one the grid reaches (K' times the longest voxel side), and whether
+  // the preset's voxel budget stopped it short.
+  double extinction_max = 0.0, voxel_optical_depth_target = 0.0, voxel_optical_depth = 0.0;
+  bool grid_budget_bound = false;
   // Solve the vehicle lamps' light apart from the other lights, so that frames
   // can move it with the vehicle (docs/renderer.md). Costs a second solve per
   // band when the scene has both.
@@ -39,6 +45,10 @@ struct SolverSettings {
   // compute it along each ray with the exact phase function, which no SH order
   // carries in forward-peaked water (docs/solver.md). Open sides only.
   bool split_world_lamps = true;
+  // Leave the sun's first scattering out of the stored source too: frames
+  // compute it along each ray with the exact phase function, whose backward
+  // lobe SH order 1 cannot carry (docs/solver.md). Uniform water only.
+  bool split_sun = true;
 };
 
 // Preset values, then the scene's overrides. The SH order is capped at what the
@@ -114,6 +124,8 @@ struct SolvedVolume {
   // `source` leaves out the world lamps' first scattering (orders >= 2 of
   // theirs, every order of the sun and sky); frames compute it along rays.
   bool world_split = false;
+  // `source` leaves out the sun's first scattering; frames compute it along rays.
+  bool sun_split = false;
   std::vector<SolvedBand> bands;
   SolveReport report;
 };

@@ -114,6 +114,7 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
   w.pod<std::int32_t>(v.sh_order);
   w.pod<std::uint8_t>(v.vehicle_split);
   w.pod<std::uint8_t>(v.world_split);
+  w.pod<std::uint8_t>(v.sun_split);
   w.pod<std::int32_t>(static_cast<std::int32_t>(v.bands.size()));
   for (const auto& b : v.bands) {
     const BandMedium& m = b.medium;
@@ -138,7 +139,8 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
   for (int n : s.grid) w.pod<std::int32_t>(n);
   for (int n : {static_cast<int>(s.quadrature), s.sn_order, s.polar, s.azimuthal, s.sh_order, s.max_orders,
                 static_cast<int>(s.delta_m), static_cast<int>(s.acceleration), s.rays_per_patch,
-                static_cast<int>(s.split_vehicle_lamps), static_cast<int>(s.split_world_lamps)})
+                static_cast<int>(s.split_vehicle_lamps), static_cast<int>(s.split_world_lamps),
+                static_cast<int>(s.split_sun)})
     w.pod<std::int32_t>(n);
   w.pod(s.tolerance);
   w.str(r.quadrature);
@@ -205,6 +207,7 @@ SolvedVolume read_volume(const std::string& path) {
   v.sh_order = r.pod<std::int32_t>();
   v.vehicle_split = r.pod<std::uint8_t>() != 0;
   v.world_split = r.pod<std::uint8_t>() != 0;
+  v.sun_split = r.pod<std::uint8_t>() != 0;
   const int nb = r.pod<std::int32_t>();
   for (int k = 0; k < nb; ++k) {
     SolvedBand b;
@@ -241,6 +244,7 @@ SolvedVolume read_volume(const std::string& path) {
   s.rays_per_patch = r.pod<std::int32_t>();
   s.split_vehicle_lamps = r.pod<std::int32_t>() != 0;
   s.split_world_lamps = r.pod<std::int32_t>() != 0;
+  s.split_sun = r.pod<std::int32_t>() != 0;
   s.tolerance = r.pod<double>();
   rep.quadrature = r.str();
   rep.voxels = r.pod<std::uint64_t>();

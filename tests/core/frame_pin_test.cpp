@@ -94,7 +94,7 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
       {"auv_survey", "6e7f844e0bb03df8"},   {"paper_clear_ocean", "1e138dfaef9fc049"},
-      {"paper_coastal", "5db5f74bc948d5c8"}, {"shallow_sun", "d7351a8a8be94778"},
+      {"paper_coastal", "5db5f74bc948d5c8"}, {"shallow_sun", "6c041aec4c9abf73"},
       {"turbid_plume", "25f2fd5e5538447c"},
   };
   for (const auto& [name, want] : pinned)
