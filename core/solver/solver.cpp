@@ -59,10 +59,20 @@ void plan_grid(const scene::SceneDesc& scene, const scene::QualityPreset& preset
   g.voxel = size.cwiseQuotient(Eigen::Vector3d(g.nx, g.ny, g.nz));
   s.extinction_max = max_extinction(scene, g, s.sh_order, s.delta_m);
   s.voxel_optical_depth_target = scene.solver.voxel_optical_depth.value_or(preset.voxel_optical_depth);
+  // A periodic slab with nothing in it that varies sideways (no lamp, object,
+  // plume or ripples) has light that varies only with depth: its sides need no
+  // refinement.
+  s.laterally_uniform = scene.domain.lateral == scene::LateralBoundary::periodic && scene.objects.empty() &&
+                    !scene.plume && !(scene.seabed && scene.seabed->heightfield) &&
+                    std::none_of(scene.lights.begin(), scene.lights.end(), [](const scene::LightDesc& l) {
+                      return std::holds_alternative<scene::LampDesc>(l.light);
+                    });
   std::array<double, 3> want{};
   double product = 1.0;
   for (int a = 0; a < 3; ++a) {
-    want[a] = std::max<double>(base[a], std::ceil(size[a] * s.extinction_max / s.voxel_optical_depth_target));
+    const bool refine = a == 2 || !s.laterally_uniform;
+    want[a] = refine ? std::max<double>(base[a], std::ceil(size[a] * s.extinction_max / s.voxel_optical_depth_target))
+                     : base[a];
     product *= want[a];
   }
   const double shrink = product > preset.max_voxels ? std::cbrt(preset.max_voxels / product) : 1.0;
@@ -87,7 +97,8 @@ SolverSettings resolve_settings(const scene::SceneDesc& scene) {
   if (sv.grid) s.grid = *sv.grid;
   const Eigen::Vector3d size = scene.domain.size();
   for (int a = 0; a < 3; ++a)
-    s.voxel_optical_depth = std::max(s.voxel_optical_depth, s.extinction_max * size[a] / s.grid[a]);
+    if (a == 2 || !s.laterally_uniform)
+      s.voxel_optical_depth = std::max(s.voxel_optical_depth, s.extinction_max * size[a] / s.grid[a]);
   if (sv.quadrature) s.quadrature = *sv.quadrature;
   if (sv.sn_order) s.sn_order = *sv.sn_order;
   if (sv.polar) s.polar = *sv.polar;

@@ -37,6 +37,7 @@ struct SolverSettings {
   // the preset's voxel budget stopped it short.
   double extinction_max = 0.0, voxel_optical_depth_target = 0.0, voxel_optical_depth = 0.0;
   bool grid_budget_bound = false;
+  bool laterally_uniform = false;  // a periodic slab: only depth is refined
   // Solve the vehicle lamps' light apart from the other lights, so that frames
   // can move it with the vehicle (docs/renderer.md). Costs a second solve per
   // band when the scene has both.
