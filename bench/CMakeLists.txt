@@ -34,16 +34,28 @@ target_link_libraries(validate PRIVATE murk::lightfield murk::solver murk::warni
 target_compile_definitions(validate PRIVATE MURK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(MURK_BUILD_TESTS)
   # The slab problems the default preset meets today (thin slabs, Beer's law,
-  # a Lambertian bottom), to 3 %, the flux target for default; the thick ones
-  # it misses are measured in docs/validation.md.
+  # a Lambertian bottom, the thick 1d and 1f), to 3 %, the flux target for
+  # default; those it misses are measured in docs/validation.md.
   add_test(NAME bench.validate_slabs_default
            COMMAND validate --quality default --check 0.03
-                   --problems DISORT1a,DISORT1b,DISORT1c,DISORT6b,DISORT6c,DISORT11a)
+                   --problems DISORT1a,DISORT1b,DISORT1c,DISORT1d,DISORT1f,DISORT6b,DISORT6c,DISORT11a)
+  # The thick slabs at high, to 1 %, the flux target for high: the planner's
+  # layers by optical depth (docs/validation.md).
+  add_test(NAME bench.validate_slabs_high
+           COMMAND validate --quality high --check 0.01 --problems DISORT1e,DISORT1f)
 endif()
 
 # The seeded random-scene campaign against the Monte Carlo reference.
 add_executable(accuracy accuracy.cpp)
 target_link_libraries(accuracy PRIVATE murk_bench_comparison murk::warnings)
+if(MURK_BUILD_TESTS)
+  # Four of the campaign's training scenes at default against a reference of a
+  # fixed number of paths (the same on every machine), each within twice
+  # default's 5 % target (docs/validation.md).
+  add_test(NAME bench.accuracy_default
+           COMMAND accuracy --seeds 1001-1004 --quality default --reference-paths 256 --probe-paths 8000
+                   --out accuracy_test --check 0.10,0.10)
+endif()
 
 # The Jerlov presets' K_d solved against Solonenko & Mobley's HydroLight and
 # Jerlov's tables (docs/water.md).

@@ -4,8 +4,10 @@
 // reference of the same frame, seabed and mid-water probe, the errors
 // corrected for the reference's own noise.
 //   accuracy [--seeds FIRST-LAST] [--quality fast,default,high] [--solver "KEY: VALUE, ..."]
-//            [--reference-seconds S] [--probe-paths N] [--out DIR] [--check FRAME,IRRADIANCE] [--print]
+//            [--reference-seconds S | --reference-paths N] [--probe-paths N] [--out DIR]
+//            [--check FRAME,IRRADIANCE] [--print]
 // --print: the seeds' scene texts (to reproduce one with murk solve / reference).
+// MURK_ACCURACY_PIXELS=1 prints each lattice pixel's DOM / reference ratio (where a frame errs).
 // --solver: overrides beside each preset (refinement studies). References are
 // cached in DIR/cache: they depend only on the scene.
 // --check: exit 1 when a scene's frame or irradiance error is above the given
@@ -51,6 +53,7 @@ struct Options {
   std::vector<std::string> qualities = {"fast", "default", "high"};
   std::string overrides;
   double reference_seconds = 8.0;
+  int reference_paths = 0;  // > 0: this many paths per pixel, not a time budget (the same on every machine)
   long long probe_paths = 20000;
   std::string out_dir = "accuracy_out";
   double check_frame = 0.0, check_irradiance = 0.0;
@@ -66,7 +69,9 @@ constexpr int kStep = 20;          // the reference's lattice: every 20th pixel,
 bench::Reference make_reference(const bench::RandomScene& rs, const scene::SceneDesc& s, const Options& o) {
   bench::Reference ref;
   const std::string cache = o.out_dir + "/cache/random_" + std::to_string(rs.seed) + "_" +
-                            std::to_string(int(o.reference_seconds)) + "s_" + std::to_string(o.probe_paths) + ".bin";
+                            (o.reference_paths > 0 ? std::to_string(o.reference_paths) + "paths_"
+                                                   : std::to_string(int(o.reference_seconds)) + "s_") +
+                            std::to_string(o.probe_paths) + ".bin";
   if (bench::load_cache(cache, ref)) {
     ref.seabed_points.clear();
     ref.probe_points.clear();
@@ -84,7 +89,12 @@ bench::Reference make_reference(const bench::RandomScene& rs, const scene::Scene
   fo.bands = {kReferenceBand};
   fo.pixels = bench::reference_pixels(rs.view, objects, 0, kStep, ref.lattice_pixels);
   fo.seed = 1;
-  ref.frame = bench::budgeted_reference_frame(s, rs.view, fo, o.reference_seconds);
+  if (o.reference_paths > 0) {
+    fo.paths_per_pixel = o.reference_paths;
+    ref.frame = reference::reference_frame(s, rs.view.pose, rs.view.camera, rs.view.mount, fo);
+  } else {
+    ref.frame = bench::budgeted_reference_frame(s, rs.view, fo, o.reference_seconds);
+  }
   const auto t0 = Clock::now();
   reference::ReferenceOptions po;
   po.paths = o.probe_paths;
@@ -186,6 +196,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--solver" && v) o.overrides = argv[++i];
     else if (a == "--reference-seconds" && v) o.reference_seconds = std::atof(argv[++i]);
     else if (a == "--probe-paths" && v) o.probe_paths = std::atoll(argv[++i]);
+    else if (a == "--reference-paths" && v) o.reference_paths = std::atoi(argv[++i]);
     else if (a == "--out" && v) o.out_dir = argv[++i];
     else if (a == "--print") o.print_scenes = true;
     else if (a == "--check" && v) {
@@ -194,7 +205,8 @@ Options parse(int argc, char** argv) {
       o.check_irradiance = std::stod(l.at(l.size() > 1 ? 1 : 0));
     } else {
       std::cerr << "usage: accuracy [--seeds FIRST-LAST] [--quality fast,default,high] [--solver \"K: V\"]\n"
-                   "                [--reference-seconds S] [--probe-paths N] [--out DIR] [--check FRAME,IRR] [--print]\n";
+                   "                [--reference-seconds S | --reference-paths N] [--probe-paths N] [--out DIR]\n"
+                   "                [--check FRAME,IRR] [--print]\n";
       std::exit(2);
     }
   }
