@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "murk/bench/bench_text.h"
 #include "murk/bench/frame_comparison.h"
 #include "murk/bench/random_scene.h"
 #include "murk/core/base/memory.h"
@@ -34,19 +35,13 @@
 #include "murk/core/scene/scene_loader.h"
 
 using namespace murk;
-using Clock = std::chrono::steady_clock;
+using murk::bench::Clock;
+using murk::bench::since;
+using murk::bench::split;
 
 namespace {
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 struct Options {
   std::uint64_t first = 1, last = 10;
@@ -142,11 +137,7 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
   const lightfield::LightField field(v);
   const render::PixelRays rays(rs.view.camera);
   const render::PeakBlur blur(v, render::pixels_per_radian(rays));
-  const render::RenderQuality q = render::render_quality(s.solver.quality);
-  render::RenderOptions options;
-  options.lattice_across = q.lattice_across;
-  options.surface_step = q.surface_step;
-  options.peak_blur = q.peak_blur ? &blur : nullptr;
+  const render::RenderOptions options = bench::murk_render_options(s.solver.quality, blur);
   bench::DomValues dom;
   dom.frame = render::render_bands(field, rs.view.pose, rays, rs.view.mount, options, nullptr);
   for (const auto& p : ref.seabed_points) {

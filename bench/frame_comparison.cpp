@@ -1,5 +1,7 @@
 #include "murk/bench/frame_comparison.h"
 
+#include "murk/core/render/frame_maker.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -139,6 +141,15 @@ reference::ReferenceFrame budgeted_reference_frame(const scene::SceneDesc& scene
   fo.paths_per_pixel = int(n);
   fo.seed = seed;
   return reference::reference_frame(scene, view.pose, view.camera, view.mount, fo);
+}
+
+render::RenderOptions murk_render_options(scene::Quality quality, const render::PeakBlur& blur) {
+  const render::RenderQuality q = render::render_quality(quality);
+  render::RenderOptions options;
+  options.lattice_across = q.lattice_across;
+  options.surface_step = q.surface_step;
+  options.peak_blur = q.peak_blur ? &blur : nullptr;
+  return options;
 }
 
 std::vector<double> rebin(const spectral::Wavelengths& from, const std::vector<double>& v,

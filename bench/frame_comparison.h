@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "murk/core/render/camera.h"
+#include "murk/core/render/peak_blur.h"
 #include "murk/core/render/renderer.h"
 #include "murk/core/reference/reference_frame.h"
 #include "murk/core/scene/geometry.h"
@@ -52,6 +53,10 @@ Eigen::Vector3d clear_seabed_point(const scene::ObjectSet& objects, double x, do
 // `budget_seconds` (two pilot passes time a path).
 reference::ReferenceFrame budgeted_reference_frame(const scene::SceneDesc& scene, const View& view,
                                                    reference::FrameOptions options, double budget_seconds);
+
+// The options murk render draws a frame of this quality with: its lattice, its
+// surface step and, if it blurs, `blur` (made once per volume).
+render::RenderOptions murk_render_options(scene::Quality quality, const render::PeakBlur& blur);
 
 // A band quantity moved onto other bands: per nm at the centres, linear in
 // wavelength, times the new widths.

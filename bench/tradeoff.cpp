@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "murk/bench/bench_text.h"
 #include "murk/bench/frame_comparison.h"
 #include "murk/core/base/memory.h"
 #include "murk/core/lightfield/light_field.h"
@@ -41,11 +42,12 @@
 #include "murk/core/solver/solver.h"
 
 using namespace murk;
-using Clock = std::chrono::steady_clock;
+using murk::bench::Clock;
+using murk::bench::since;
+using murk::bench::split;
 
 namespace {
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
@@ -54,13 +56,6 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 // One example scene and where its camera looks from (down, over the cable).
 struct SceneCase {
@@ -253,11 +248,7 @@ int main(int argc, char** argv) {
       // As murk render draws frames: the quality's lattice and the peak blur
       // (its set-up is per volume, so it is not timed).
       const render::PeakBlur blur(v, render::pixels_per_radian(rays));
-      const render::RenderQuality q = render::render_quality(s.solver.quality);
-      render::RenderOptions options;
-      options.lattice_across = q.lattice_across;
-      options.surface_step = q.surface_step;
-      options.peak_blur = q.peak_blur ? &blur : nullptr;
+      const render::RenderOptions options = bench::murk_render_options(s.solver.quality, blur);
       // Timed 15 times, the fastest kept: the first also pays for first
       // touches, and this machine is shared (docs/tradeoff.md).
       render::BandFrame frame;

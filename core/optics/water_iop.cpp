@@ -57,13 +57,19 @@ BandVector WaterIop::backscatter_fraction() const {
 }
 
 namespace {
-WaterIop from_constituents(const Constituents& c, const PhaseFunction& particle_phase,
-                           const Wavelengths& wl, std::string description) {
+// No absorption or scattering yet on these bands; the phase functions are pushed per band.
+WaterIop zero_iop(const Wavelengths& wl, std::string description) {
   WaterIop w;
   w.wavelengths = wl;
   w.sigma_a = BandVector(wl.size(), 0.0);
   w.sigma_s = BandVector(wl.size(), 0.0);
   w.description = std::move(description);
+  return w;
+}
+
+WaterIop from_constituents(const Constituents& c, const PhaseFunction& particle_phase,
+                           const Wavelengths& wl, std::string description) {
+  WaterIop w = zero_iop(wl, std::move(description));
   const PhaseFunction water_phase = PhaseFunction::pure_water();
   for (int b = 0; b < wl.size(); ++b) {
     const ConstituentIops i = bio_optical_iops(c, wl[b]);
@@ -82,11 +88,7 @@ WaterIop from_constituents(const Constituents& c, const PhaseFunction& particle_
 // Published total a and b: the source's water term scatters like pure water,
 // the rest like Petzold's average particle (jerlov.h says why).
 WaterIop from_published(const PublishedIops& p, const Wavelengths& wl, std::string description) {
-  WaterIop w;
-  w.wavelengths = wl;
-  w.sigma_a = BandVector(wl.size(), 0.0);
-  w.sigma_s = BandVector(wl.size(), 0.0);
-  w.description = std::move(description);
+  WaterIop w = zero_iop(wl, std::move(description));
   const PhaseFunction water_phase = PhaseFunction::pure_water();
   const PhaseFunction particle_phase = PhaseFunction::petzold();
   for (int b = 0; b < wl.size(); ++b) {
