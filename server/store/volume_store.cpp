@@ -292,7 +292,18 @@ void VolumeStore::worker() {
       job = std::move(queue_.front());
       queue_.pop_front();
     }
-    run(job);
+    try {
+      run(job);
+    } catch (const std::exception&) {
+      // The catalogue refused a row update (a full disk: "database or disk is
+      // full"). Escaping this thread would end the process. The row keeps its
+      // last committed state, queued or solving, as after a kill, so the next
+      // start resumes the solve or adopts its file; meanwhile the server goes
+      // on serving what it has. Watchers are woken to read the row again.
+      std::lock_guard lock(mutex_);
+      ++live_[job.id].version;
+      changed_.notify_all();
+    }
   }
 }
 
