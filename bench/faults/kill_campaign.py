@@ -82,6 +82,8 @@ class Campaign:
                                  "tmp_left_after_restart", "ops_unanswered", "unexpected_states", "files_checked")}
         self.problems = []
         self.kinds = []
+        self.in_flight = []  # rows queued or solving at each kill
+        self.rounds = []
 
     def problem(self, text):
         self.problems.append(text)
@@ -102,6 +104,7 @@ class Campaign:
         self.t["kills"] += 1
         rows = catalogue_snapshot(self.store)
         tmp = [n for n in volume_files(self.store) if n.endswith(".tmp")]
+        self.in_flight.append(sum(1 for r in rows.values() if r["state"] in ("queued", "solving")))
         if starting:
             self.t["kills_during_startup"] += 1
         if any(r["state"] == "solving" for r in rows.values()):
@@ -114,11 +117,11 @@ class Campaign:
 
     # --- one round ----------------------------------------------------------------------
     def ops_for_round(self, c):
-        """Deletes two or three solved variants and creates them again (so their solves are in
+        """Deletes three or four solved variants and creates them again (so their solves are in
         flight), and creates any variant the store lacks."""
         have = {_variant_of(v): v for v in c.list_volumes()}
         solved = sorted(i for i, v in have.items() if v.solved)
-        redo = self.rng.sample(solved, min(len(solved), self.rng.randint(2, 3)))
+        redo = self.rng.sample(solved, min(len(solved), self.rng.randint(3, 4)))
         ops = []
         for i in redo:
             ops += [("delete", i), ("create", i)]
@@ -177,7 +180,7 @@ class Campaign:
     def kill_during_startup(self, before):
         est = sorted(self.startup_times)[len(self.startup_times) // 2] if self.startup_times else 0.5
         self.server.start(wait=False)
-        time.sleep(self.rng.uniform(0, 1.2 * est))
+        time.sleep(self.rng.uniform(0, est))
         rows = self.kill()
         self.compare(before, {n: dict(r) for n, r in rows.items()}, "start-up kill")
         return rows
@@ -332,10 +335,11 @@ class Campaign:
             self.kinds.append(kind)
             before = dict(self.t)
             c = self.round(c, kind)
+            delta = {k: self.t[k] - before[k] for k in self.t if self.t[k] != before[k]}
+            self.rounds.append({"kind": kind, **delta})
             self.log(f"  round {r:2d} {kind:8s} kills {self.t['kills']:2d}  " + " ".join(
-                f"{k}+{self.t[k] - before[k]}" for k in ("kills_mid_solve", "kills_mid_write", "kills_mid_stream",
-                                                         "kills_during_startup", "interrupted", "resumed",
-                                                         "adopted") if self.t[k] != before[k]))
+                f"{k}+{v}" for k, v in delta.items() if k not in ("kills", "restarts", "solved_checked",
+                                                                  "frames_checked", "files_checked")))
         # A graceful stop at the end: exit status 0, nothing left behind.
         c.close()
         status = self.server.terminate()
@@ -346,4 +350,6 @@ class Campaign:
         self.t["startup_s_median"] = round(sorted(self.startup_times)[len(self.startup_times) // 2], 3)
         self.t["startup_s_max"] = round(max(self.startup_times), 3)
         self.t["file_bytes"] = sorted({r["file_bytes"] for r in self.refs.values()})
-        return {"counts": self.t, "kinds": self.kinds, "problems": self.problems}
+        self.t["in_flight_at_kill_mean"] = round(sum(self.in_flight) / len(self.in_flight), 2)
+        self.t["in_flight_at_kill_max"] = max(self.in_flight)
+        return {"counts": self.t, "rounds": self.rounds, "problems": self.problems}

@@ -31,7 +31,7 @@ def main():
     p.add_argument("--python-client", default=os.path.join(REPO, "build", "release", "python"),
                    help="the built murk_client package's folder (the murk_python target's output)")
     p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--kills", type=int, default=25, help="kill -9 count (at least 20 for issue 20)")
+    p.add_argument("--kills", type=int, default=40, help="kill -9 count (at least 20 for issue 20)")
     p.add_argument("--only", choices=["kill", "disk", "clients"], action="append",
                    help="run only these campaigns (repeatable); default all")
     p.add_argument("--clients-seconds", type=float, default=40.0, help="length of the slow-client run")

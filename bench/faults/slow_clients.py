@@ -173,6 +173,8 @@ def run(mc, binary, work, seconds, log):
                 problems.append(f"{name}: frames out of order or missing: {r.indices[:20]}...")
             if r.error and "CANCELLED" not in r.error.upper():
                 problems.append(f"{name}: {r.error[:300]}")
+        # Every call has ended (and written its log line) once no stream is active.
+        wait_until(lambda: c.stats()["active_streams"] == 0, 30)
         # Per stream, from the server's request log: frames handed to gRPC. The renderer runs at
         # most the two-frame queue and one frame in progress ahead of that.
         read = {"fast-alone": len(f0.times), "fast": len(f1.times), "slow": len(slow.times),
