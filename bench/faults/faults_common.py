@@ -106,10 +106,8 @@ class Server:
 
 
 # Volume files (docs/volume-format.md): magic, u32 version, u64 payload size N, N bytes, u64
-# FNV-1a 64 of the payload. murk's offset basis (core/base/hash.cpp) is 1469598103934665603, not
-# the standard 14695981039346656037 (0xcbf29ce484222325): a digit short. This is murk's checksum
-# as it writes it, so the check uses murk's constant.
-FNV_OFFSET, FNV_PRIME, MASK64 = 1469598103934665603, 0x100000001B3, (1 << 64) - 1
+# FNV-1a 64 of the payload (the standard offset basis and prime, as core/base/hash.cpp).
+FNV_OFFSET, FNV_PRIME, MASK64 = 0xcbf29ce484222325, 0x100000001B3, (1 << 64) - 1
 
 
 def fnv1a64(data: bytes) -> int:

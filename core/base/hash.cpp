@@ -5,7 +5,7 @@
 namespace murk::base {
 
 std::uint64_t fnv1a64(const void* data, std::size_t size) {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64's standard offset basis
   const auto* p = static_cast<const unsigned char*>(data);
   for (std::size_t i = 0; i < size; ++i) {
     h ^= p[i];

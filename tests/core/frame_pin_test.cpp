@@ -25,7 +25,7 @@ namespace {
 
 // FNV-1a over raw bytes, folded across calls.
 struct Hash {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64's offset basis
   void add(const void* data, std::size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
     for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ULL;
@@ -93,9 +93,9 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "6e7f844e0bb03df8"},   {"paper_clear_ocean", "1e138dfaef9fc049"},
-      {"paper_coastal", "5db5f74bc948d5c8"}, {"shallow_sun", "6c041aec4c9abf73"},
-      {"turbid_plume", "25f2fd5e5538447c"},
+      {"auv_survey", "885531fd07a22ace"},   {"paper_clear_ocean", "43f371633e5fe9c3"},
+      {"paper_coastal", "e0f39716651e71ea"}, {"shallow_sun", "20421dcde834fb1d"},
+      {"turbid_plume", "6f983ff2bf813e16"},
   };
   for (const auto& [name, want] : pinned)
     EXPECT_EQ(frame_hash(name), want) << name << ": the frame's bytes changed; if that is meant, re-pin and say why";
