@@ -92,6 +92,8 @@ grpc::Status CallGuard::run(const std::function<grpc::Status()>& body, const std
       status = grpc::Status(grpc::FAILED_PRECONDITION, e.what());
     } catch (const store::Busy& e) {
       status = grpc::Status(grpc::RESOURCE_EXHAUSTED, e.what());
+    } catch (const store::StorageFull& e) {
+      status = grpc::Status(grpc::RESOURCE_EXHAUSTED, e.what());
     } catch (const std::invalid_argument& e) {
       status = grpc::Status(grpc::INVALID_ARGUMENT, e.what());
     } catch (const std::exception& e) {

@@ -44,6 +44,7 @@ class Statement {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
+    if (rc == SQLITE_FULL) throw StorageFull(std::string("catalogue: ") + sqlite3_errmsg(db_));
     throw std::runtime_error(std::string("catalogue: ") + sqlite3_errmsg(db_));
   }
   std::string text(int i) const {
@@ -64,9 +65,10 @@ class Statement {
 
 void exec(sqlite3* db, const char* sql) {
   char* err = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+  if (const int rc = sqlite3_exec(db, sql, nullptr, nullptr, &err); rc != SQLITE_OK) {
     const std::string msg = err ? err : "unknown error";
     sqlite3_free(err);
+    if (rc == SQLITE_FULL) throw StorageFull("catalogue: " + msg);
     throw std::runtime_error("catalogue: " + msg);
   }
 }

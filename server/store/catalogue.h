@@ -7,12 +7,20 @@
 #include <cstdint>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 struct sqlite3;
 
 namespace murk::store {
+
+// The disk under the store is full: the catalogue could not write (SQLite's
+// SQLITE_FULL). The API answers RESOURCE_EXHAUSTED; what was committed stays.
+class StorageFull : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 enum class VolumeState { queued = 1, solving = 2, solved = 3, failed = 4, cancelled = 5 };
 const char* to_string(VolumeState s);
