@@ -87,6 +87,13 @@ class RayTracer {
         d.z() = -d.z();
         p = end.point;
         p.z() = std::min(p.z(), g_.origin.z() + g_.extent().z() - 1e-9 * g_.voxel.z());
+        // The march went on across periodic sides without moving p back into
+        // the box; the next one starts where p is, so move it there (march
+        // clamps a start outside the box to the nearest edge voxel).
+        const Vec3 lo = g_.origin, ext = g_.extent();
+        for (int a = 0; a < 2; ++a)
+          if (a == 0 ? b_.periodic_x : b_.periodic_y)
+            p[a] = lo[a] + std::fmod(std::fmod(p[a] - lo[a], ext[a]) + ext[a], ext[a]);
         continue;
       }
       for (int k = 0; k < nb_; ++k) load_.tallies[k].escaped += w[k];
