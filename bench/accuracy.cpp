@@ -265,12 +265,12 @@ int main(int argc, char** argv) {
     }
   }
   std::ofstream csv(o.out_dir + "/accuracy.csv");
-  csv << "seed,quality,settings,solve_s,frame_error,frame_error_raw,frame_bias,seabed_error,probe_error,reference_"
-         "stderr,scene\n";
+  csv << "seed,quality,settings,solve_s,frame_error,frame_error_raw,frame_bias,seabed_error,probe_error,probe_error_raw,"
+         "reference_stderr,scene\n";
   for (const auto& r : rows)
     csv << r.seed << ',' << r.quality << ',' << r.settings << ',' << r.solve_s << ',' << r.err.frame << ','
         << r.err.frame_raw << ',' << r.err.frame_bias << ',' << r.err.seabed << ',' << r.err.probe << ','
-        << r.reference_stderr << ",\"" << r.summary << "\"\n";
+        << r.err.probe_raw << ',' << r.reference_stderr << ",\"" << r.summary << "\"\n";
   if (o.print_scenes) return 0;
   std::ofstream md(o.out_dir + "/accuracy.md");
   for (std::ostream* out : {static_cast<std::ostream*>(&md), static_cast<std::ostream*>(&std::cout)}) {

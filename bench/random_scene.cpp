@@ -109,23 +109,19 @@ RandomScene random_scene(std::uint64_t seed, const std::string& quality) {
   RandomScene r;
   r.seed = seed;
   r.yaml = scene_text(s, seed, quality);
-  r.sigma_a = s.sigma_a;
-  r.albedo = s.albedo;
-  r.g = s.phase == 0 ? s.g_hg : (s.phase == 1 ? 0.924 : 0.0);
-  r.phase = s.phase == 0 ? "hg" : (s.phase == 1 ? "petzold" : "ff");
-  r.depth = s.depth;
-  r.altitude = s.altitude;
-  r.sides = s.periodic ? "periodic" : "open";
-  r.lights = s.daylight ? (s.surface ? "sun+sky, surface" : "sun+sky, open top") : (s.spot ? "spot" : "point");
+  const char* phase = s.phase == 0 ? "hg" : (s.phase == 1 ? "petzold" : "ff");
+  const char* sides = s.periodic ? "periodic" : "open";
+  const char* lights =
+      s.daylight ? (s.surface ? "sun+sky, surface" : "sun+sky, open top") : (s.spot ? "spot" : "point");
   // The camera over the cable, looking straight down, 320 x 240 at 70 degrees.
   r.view.camera = render::Camera(render::Intrinsics::from_fov(320, 240, 70.0), true);
   r.view.pose.position = Eigen::Vector3d(0.5 * s.x + 0.3, 0.5 * s.y, s.altitude);
   r.probe_point = Eigen::Vector3d(0.5 * s.x + 0.3, 0.5 * s.y + 0.3, 0.5 * s.altitude);
   std::ostringstream sum;
   sum.precision(3);
-  sum << "a " << s.sigma_a << " albedo " << s.albedo << " " << r.phase;
+  sum << "a " << s.sigma_a << " albedo " << s.albedo << " " << phase;
   if (s.phase == 0) sum << " g " << s.g_hg;
-  sum << ", " << s.x << " x " << s.y << " x " << s.depth << " m " << r.sides << ", " << r.lights << ", altitude "
+  sum << ", " << s.x << " x " << s.y << " x " << s.depth << " m " << sides << ", " << lights << ", altitude "
       << s.altitude;
   if (!s.daylight) sum << ", lamp at " << s.lamp_height << " m";
   r.summary = sum.str();

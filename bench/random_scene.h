@@ -15,9 +15,6 @@ struct RandomScene {
   std::uint64_t seed = 0;
   std::string yaml;     // the scene, with `solver: {quality: QUALITY}` for the caller to set
   std::string summary;  // one line: what was drawn
-  // What was drawn, for the tables.
-  double sigma_a = 0.0, albedo = 0.0, g = 0.0, depth = 0.0, altitude = 0.0;
-  std::string phase, lights, sides;
   View view;
   Eigen::Vector3d probe_point = Eigen::Vector3d::Zero();  // mid-water, below the camera
 };
