@@ -27,14 +27,6 @@ build build/asan RelWithDebInfo -DMURK_SANITIZE=ON -DMURK_BUILD_BENCH=OFF -DCMAK
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -L unit
 
-# The request fuzzer (clang, libFuzzer + ASan + UBSan) over the server's request
-# conversion: a fixed seed and number of inputs, so a run is bounded and repeatable.
-CXX=clang++-14 cmake -S . -B build/fuzz "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DMURK_FUZZ=ON \
-  -DMURK_BUILD_TESTS=OFF -DMURK_BUILD_BENCH=OFF -DMURK_BUILD_CLIENT=OFF >/dev/null
-cmake --build build/fuzz -j "$jobs" --target request_fuzzer
-corpus=$(mktemp -d)
-cp tests/data/fuzz/* "$corpus"/
-build/fuzz/server/request_fuzzer -seed=1 -runs="${MURK_FUZZ_RUNS:-30000}" -max_len=4096 -timeout=10 \
-  -artifact_prefix=build/fuzz/ "$corpus" 2>&1 | tail -n 30
-rm -rf "$corpus"
+# The fuzz targets (request conversion; scene readers with the scene keys as a
+# dictionary), each for 30 000 seeded inputs.
+MURK_JOBS=$jobs bash scripts/fuzz.sh

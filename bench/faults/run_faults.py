@@ -5,6 +5,8 @@
   disk     a store on an 8 MiB tmpfs filled up (needs root to mount; else it says so)
   clients  a slow client (1 frame/s) and one that vanishes mid-stream beside a fast one,
            with the server's RSS over time
+  soak     8 streams for 10 minutes on one volume beside creates and deletes (only when asked:
+           --only soak)
 
 Run from the repository root, with the Release build:
 
@@ -32,9 +34,10 @@ def main():
                    help="the built murk_client package's folder (the murk_python target's output)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--kills", type=int, default=40, help="kill -9 count (at least 20 for issue 20)")
-    p.add_argument("--only", choices=["kill", "disk", "clients"], action="append",
-                   help="run only these campaigns (repeatable); default all")
+    p.add_argument("--only", choices=["kill", "disk", "clients", "soak"], action="append",
+                   help="run only these campaigns (repeatable); default kill, disk and clients")
     p.add_argument("--clients-seconds", type=float, default=40.0, help="length of the slow-client run")
+    p.add_argument("--soak-seconds", type=float, default=600.0, help="length of the soak")
     p.add_argument("--work", default=None, help="scratch folder (default: a new one in /tmp, removed at the end)")
     p.add_argument("--out", default=None, help="write the results as JSON here")
     args = p.parse_args()
@@ -45,6 +48,7 @@ def main():
     import disk_full  # noqa: E402
     import kill_campaign  # noqa: E402
     import slow_clients  # noqa: E402
+    import soak  # noqa: E402
 
     if not os.access(args.server, os.X_OK):
         sys.exit(f"no murk-server at {args.server} (build it, or pass --server)")
@@ -72,6 +76,10 @@ def main():
         results["clients"] = r
         problems += ["clients: " + x for x in r["problems"]]
         log("clients: " + json.dumps({k: v for k, v in r.items() if k not in ("problems", "rss")}))
+    if "soak" in only:
+        r = soak.run(mc, args.server, os.path.join(work, "soak"), args.soak_seconds, log)
+        results["soak"] = r
+        problems += ["soak: " + x for x in r["problems"]]
     results["problems"] = problems
     if args.out:
         with open(args.out, "w") as f:

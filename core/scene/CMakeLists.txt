@@ -14,3 +14,11 @@ add_library(murk_scene
 add_library(murk::scene ALIAS murk_scene)
 target_include_directories(murk_scene PUBLIC ${MURK_INCLUDE_ROOT})
 target_link_libraries(murk_scene PUBLIC murk::spectral murk::optics Eigen3::Eigen PRIVATE murk::warnings yaml-cpp)
+
+# The scene-file fuzz target (clang only; scripts/test.sh builds it with the
+# request fuzzer in its own tree and runs it for a bounded number of inputs).
+if(MURK_FUZZ)
+  add_executable(scene_fuzzer fuzz/scene_fuzzer.cpp)
+  target_link_libraries(scene_fuzzer PRIVATE murk::scene murk::warnings)
+  target_link_options(scene_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()

@@ -111,6 +111,13 @@ class Reader {
   void item(T& x) {
     bytes(&x, sizeof x);
   }
+  // A byte other than 0 or 1 is not a bool (copying it into one would be undefined).
+  void item(bool& x) {
+    std::uint8_t b = 0;
+    bytes(&b, 1);
+    if (b > 1) throw std::runtime_error("scene archive: bad bool");
+    x = b == 1;
+  }
   template <Enum T>
   void item(T& x) {
     std::int32_t v = 0;
@@ -218,7 +225,11 @@ SceneDesc decode_scene(std::string_view bytes) {
     throw std::runtime_error("scene archive: version " + std::to_string(version) + ", this murk reads " +
                              std::to_string(kSceneArchiveVersion));
   SceneDesc s;
-  r(s);
+  try {
+    r(s);
+  } catch (const std::logic_error& e) {  // a value a struct's constructor refuses
+    throw std::runtime_error(std::string("scene archive: ") + e.what());
+  }
   if (!r.done()) throw std::runtime_error("scene archive: trailing bytes");
   return s;
 }

@@ -45,3 +45,31 @@ TEST(SceneArchive, DamagedBytesAreRefused) {
   other_version[8] = static_cast<char>(scene::kSceneArchiveVersion + 1);
   EXPECT_THROW(scene::decode_scene(other_version), std::runtime_error);
 }
+
+// Found by scene_fuzzer: a flag byte that is neither 0 nor 1, and a wavelength
+// the Wavelengths constructor refuses, escaped as undefined behaviour and as
+// std::invalid_argument. Every one-byte change must now decode to a scene that
+// re-encodes to the same bytes, or be refused with std::runtime_error.
+TEST(SceneArchive, EveryOneByteChangeDecodesCanonicallyOrIsRefused) {
+  const std::string bytes =
+      scene::encode_scene(scene::load_scene_file(std::string(MURK_SOURCE_DIR) + "/scenes/auv_survey.yaml"));
+  int refused = 0, decoded = 0;
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    for (const unsigned char value : {0x29u, 0xffu}) {
+      std::string damaged = bytes;
+      if (static_cast<unsigned char>(damaged[i]) == value) continue;
+      damaged[i] = static_cast<char>(value);
+      try {
+        const scene::SceneDesc s = scene::decode_scene(damaged);
+        EXPECT_EQ(scene::encode_scene(s), damaged) << "byte " << i << " set to " << int(value);
+        ++decoded;
+      } catch (const std::runtime_error&) {
+        ++refused;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "byte " << i << " set to " << int(value) << ": not a runtime_error: " << e.what();
+      }
+    }
+  }
+  EXPECT_GT(refused, 0) << "no change was refused: the checks test nothing";
+  EXPECT_GT(decoded, 0);
+}

@@ -145,10 +145,10 @@ TEST(Conversion, ErrorsNameTheField) {
 namespace murk::server {
 namespace {
 
-// The fuzz seed with every kind of field set (tests/data/fuzz/typed_scene,
+// The fuzz seed with every kind of field set (tests/data/fuzz/request/typed_scene,
 // made with protoc --encode from a text proto) converts to a valid scene.
 TEST(Conversion, RichTypedSceneIsValid) {
-  const std::string bytes = file("tests/data/fuzz/typed_scene");
+  const std::string bytes = file("tests/data/fuzz/request/typed_scene");
   v1::CreateVolumeRequest r;
   ASSERT_TRUE(r.ParseFromString(bytes.substr(1)));
   const VolumeSpec spec = volume_spec(r, Limits{});
