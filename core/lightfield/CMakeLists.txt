@@ -8,7 +8,8 @@ add_library(murk_lightfield
   lamp_veil.cpp
   sun_veil.cpp
   surfaces.cpp
-  probe.cpp)
+  probe.cpp
+  error_estimate.cpp)
 add_library(murk::lightfield ALIAS murk_lightfield)
 target_include_directories(murk_lightfield PUBLIC ${MURK_INCLUDE_ROOT})
 target_link_libraries(murk_lightfield PUBLIC murk::solver murk::scene murk::optics murk::base

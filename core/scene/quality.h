@@ -25,6 +25,9 @@ struct QualityPreset {
   int lattice_across = 80;
   int surface_step = 1;
   bool peak_blur = true;
+  // The promise (issue 16): the relative error a frame or irradiance of this
+  // preset should stay within. The solve's error estimate is set against it.
+  double error_target = 0.05;
 };
 
 const QualityPreset& quality_preset(Quality quality);

@@ -1158,6 +1158,11 @@ void Loader::solver(MapReader& top, SceneDesc& s) {
                                         std::to_string(*polar));
           ok = false;
         }
+        if (az && *az % 4) {
+          d_.error(d.path("azimuthal"), "must be a multiple of 4 (the set is symmetric in each quadrant), got " +
+                                            std::to_string(*az));
+          ok = false;
+        }
         if (ok) {
           sv.quadrature = QuadratureKind::product;
           sv.polar = polar;

@@ -517,6 +517,8 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const SolverSettings& setti
   decide_splits(ctx, scene, vol, report);
   load_light_sets(ctx, scene, vol, report);
   plan(ctx, report);
+  if (settings.only_band >= 0)
+    for (std::size_t b = 0; b < ctx.skip.size(); ++b) ctx.skip[b] = ctx.skip[b] || int(b) != settings.only_band;
   ctx.active_bands = static_cast<int>(std::count(ctx.skip.begin(), ctx.skip.end(), false));
 
   report.quadrature = ctx.quad.name;

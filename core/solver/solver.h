@@ -50,6 +50,9 @@ struct SolverSettings {
   // compute it along each ray with the exact phase function, whose backward
   // lobe SH order 1 cannot carry (docs/solver.md). Uniform water only.
   bool split_sun = true;
+  // Solve only this band (an index into the scene's wavelengths) and skip the
+  // rest: the error estimate's second solve. -1: every band. Not stored.
+  int only_band = -1;
 };
 
 // Preset values, then the scene's overrides. The SH order is capped at what the
