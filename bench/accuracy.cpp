@@ -28,6 +28,7 @@
 #include "murk/bench/frame_comparison.h"
 #include "murk/bench/random_scene.h"
 #include "murk/core/base/memory.h"
+#include "murk/core/lightfield/error_estimate.h"
 #include "murk/core/lightfield/light_field.h"
 #include "murk/core/reference/path_tracer.h"
 #include "murk/core/render/frame_maker.h"
@@ -115,6 +116,8 @@ struct Row {
   std::string quality, summary, settings;
   double solve_s = 0.0, reference_stderr = 0.0;
   bench::Errors err;
+  lightfield::ErrorEstimate estimate;  // the solve's own error estimate, over the domain
+  lightfield::ErrorEstimate local;     // the same at the points the reference measures
 };
 
 Row measure(const bench::RandomScene& rs, const std::string& quality, const bench::Reference& ref,
@@ -131,6 +134,8 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
   const auto t0 = Clock::now();
   const solver::SolvedVolume v = solver::solve(s, st);
   r.solve_s = since(t0);
+  r.estimate = lightfield::estimate_error(v);
+  r.local = lightfield::estimate_error(v, ref.seabed_points, ref.probe_points);
   std::ostringstream set;
   set << st.grid[0] << "x" << st.grid[1] << "x" << st.grid[2] << " " << v.quadrature << " SH" << st.sh_order;
   r.settings = set.str();
@@ -266,11 +271,15 @@ int main(int argc, char** argv) {
   }
   std::ofstream csv(o.out_dir + "/accuracy.csv");
   csv << "seed,quality,settings,solve_s,frame_error,frame_error_raw,frame_bias,seabed_error,probe_error,probe_error_raw,"
-         "reference_stderr,scene\n";
+         "reference_stderr,estimate_grid_seabed,estimate_grid_water,estimate_directions_seabed,estimate_directions_water,"
+         "local_grid_seabed,local_grid_water,local_directions_seabed,local_directions_water,scene\n";
   for (const auto& r : rows)
     csv << r.seed << ',' << r.quality << ',' << r.settings << ',' << r.solve_s << ',' << r.err.frame << ','
         << r.err.frame_raw << ',' << r.err.frame_bias << ',' << r.err.seabed << ',' << r.err.probe << ','
-        << r.err.probe_raw << ',' << r.reference_stderr << ",\"" << r.summary << "\"\n";
+        << r.err.probe_raw << ',' << r.reference_stderr << ',' << r.estimate.grid_seabed << ',' << r.estimate.grid_water << ','
+        << r.estimate.directions_seabed << ',' << r.estimate.directions_water << ',' << r.local.grid_seabed << ','
+        << r.local.grid_water << ',' << r.local.directions_seabed << ',' << r.local.directions_water << ",\""
+        << r.summary << "\"\n";
   if (o.print_scenes) return 0;
   std::ofstream md(o.out_dir + "/accuracy.md");
   for (std::ostream* out : {static_cast<std::ostream*>(&md), static_cast<std::ostream*>(&std::cout)}) {

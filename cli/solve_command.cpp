@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "murk/cli/commands.h"
+#include "murk/core/lightfield/error_estimate.h"
 #include "murk/core/scene/scene_loader.h"
 #include "murk/core/solver/solver.h"
 #include "murk/core/solver/volume_file.h"
@@ -19,11 +20,12 @@ extern "C" void on_interrupt(int) { g_cancel.store(true); }
 
 int solve_command(const Args& args) {
   std::string scene_path, out_path;
-  bool quiet = false;
+  bool quiet = false, estimate = false;
   int threads = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "-o" && i + 1 < args.size()) out_path = args[++i];
     else if (args[i] == "--quiet") quiet = true;
+    else if (args[i] == "--estimate-error") estimate = true;
     else if (args[i] == "--threads" && i + 1 < args.size()) threads = std::stoi(args[++i]);
     else if (scene_path.empty()) scene_path = args[i];
     else {
@@ -32,7 +34,9 @@ int solve_command(const Args& args) {
     }
   }
   if (scene_path.empty() || out_path.empty()) {
-    std::cerr << "usage: murk solve SCENE -o VOLUME [--threads N] [--quiet]\n";
+    std::cerr << "usage: murk solve SCENE -o VOLUME [--threads N] [--estimate-error] [--quiet]\n"
+                 "  --estimate-error  solve the band nearest 500 nm again on half the grid and with about half\n"
+                 "                    the directions, and report the changes (docs/solver.md)\n";
     return 2;
   }
   std::ifstream in(scene_path);
@@ -64,7 +68,8 @@ int solve_command(const Args& args) {
       std::fflush(stderr);
     };
   try {
-    const solver::SolvedVolume v = solver::solve(scene, settings, control);
+    solver::SolvedVolume v = solver::solve(scene, settings, control);
+    if (estimate) lightfield::add_error_estimate(v, control);
     if (!quiet) std::fprintf(stderr, "\n");
     solver::write_volume(v, out_path);
     std::cout << "scene " << scene.name << " solved -> " << out_path << '\n' << v.report.text();
