@@ -35,9 +35,9 @@ class PassReader(threading.Thread):
 
     def run(self):
         from murk_client._proto import render_service_pb2_grpc
-        stub = render_service_pb2_grpc.RenderServiceStub(self.grpc.insecure_channel(self.address))
+        renders = render_service_pb2_grpc.RenderServiceStub(self.grpc.insecure_channel(self.address))
         while time.monotonic() < self.until:
-            call = stub.RenderTrajectory(self.request, timeout=600, metadata=(("x-request-id", self.name),))
+            call = renders.RenderTrajectory(self.request, timeout=600, metadata=(("x-request-id", self.name),))
             indices, last, total, cut = [], None, None, False
             try:
                 for msg in call:
