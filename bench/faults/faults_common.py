@@ -189,6 +189,21 @@ def scene_variants(grids):
     return out
 
 
+def served_volume(mc, binary, work, flags, quiet=True):
+    """A server on a new store in `work` with `flags`, and one solved volume on it (the first
+    scene variant, 16x16x12): (server, client, volume). The caller kills the server."""
+    os.makedirs(work, exist_ok=True)
+    server = Server(binary, os.path.join(work, "store"), os.path.join(work, "server.log"), flags, quiet=quiet)
+    server.start()
+    try:
+        client = mc.Client(server.address, retries=0)
+        volume = client.wait_solved(client.create_volume(scene_variants([(16, 16, 12)])[0]["yaml"]))
+    except BaseException:
+        server.kill()
+        raise
+    return server, client, volume
+
+
 def render_yaml(width, height, frame_rate, speed=1.0):
     """A straight pass over the small scene (as tests/data/small_pass.render.yaml), 2 m long."""
     return (f"camera: {{width: {width}, height: {height}, fov_deg: 70, tilt_deg: 90}}\n"

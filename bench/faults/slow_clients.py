@@ -19,7 +19,7 @@ import sys
 import threading
 import time
 
-from faults_common import Server, render_yaml, scene_variants, wait_until
+from faults_common import render_yaml, served_volume, wait_until
 
 VANISH_AFTER = 5  # frames V reads before it is killed
 
@@ -75,17 +75,12 @@ def run(mc, binary, work, seconds, log):
     import grpc
     from murk_client._proto import render_service_pb2, render_service_pb2_grpc
 
-    os.makedirs(work, exist_ok=True)
     out = {"problems": []}
     problems = out["problems"]
-    server = Server(binary, os.path.join(work, "store"), os.path.join(work, "server.log"),
-                    ["--solve-threads", "1", "--render-threads", "1"], quiet=False)
-    server.start()
+    server, c, vol = served_volume(mc, binary, work, ["--solve-threads", "1", "--render-threads", "1"], quiet=False)
     samples = []
     stop = threading.Event()
     try:
-        c = mc.Client(server.address, retries=0)
-        vol = c.wait_solved(c.create_volume(scene_variants([(16, 16, 12)])[0]["yaml"]))
         # A long pass: 160x120 frames, far more than any phase reads.
         render = render_yaml(160, 120, 30, speed=0.01)
         req = render_service_pb2.RenderTrajectoryRequest(name=vol.name, render_yaml=render)

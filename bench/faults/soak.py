@@ -10,11 +10,10 @@ pass, the churn's counts, and RSS at the start, at its peak and at the end with 
 least-squares slope over the second half of the run, when caches have filled)."""
 
 import hashlib
-import os
 import threading
 import time
 
-from faults_common import Server, render_yaml, scene_variants, wait_until
+from faults_common import render_yaml, scene_variants, served_volume, wait_until
 
 STREAMS = 8
 
@@ -23,9 +22,9 @@ class PassReader(threading.Thread):
     """Streams whole passes on its own channel until `until`; a pass cut by the end of the run is
     not judged."""
 
-    def __init__(self, grpc, address, request, until, name, hashes, lock):
+    def __init__(self, mc, grpc, address, request, until, name, hashes, lock):
         super().__init__(daemon=True)
-        self.grpc, self.address, self.request, self.until, self.name = grpc, address, request, until, name
+        self.mc, self.grpc, self.address, self.request, self.until, self.name = mc, grpc, address, request, until, name
         self.hashes, self.lock = hashes, lock
         self.frames = 0
         self.passes = 0
@@ -34,8 +33,9 @@ class PassReader(threading.Thread):
         self.problems = []
 
     def run(self):
-        from murk_client._proto import render_service_pb2_grpc
-        renders = render_service_pb2_grpc.RenderServiceStub(self.grpc.insecure_channel(self.address))
+        # A client of its own: its own channel, as separate vehicles would have. Raw messages, so
+        # the reader does not decode PNGs.
+        renders = self.mc.Client(self.address, retries=0)._renders
         while time.monotonic() < self.until:
             call = renders.RenderTrajectory(self.request, timeout=600, metadata=(("x-request-id", self.name),))
             indices, last, total, cut = [], None, None, False
@@ -130,16 +130,11 @@ def run(mc, binary, work, seconds, log):
     import grpc
     from murk_client._proto import render_service_pb2
 
-    os.makedirs(work, exist_ok=True)
     problems = []
-    server = Server(binary, os.path.join(work, "store"), os.path.join(work, "server.log"),
-                    ["--solve-threads", "1", "--max-streams", str(STREAMS + 2)])
-    server.start()
+    server, c, vol = served_volume(mc, binary, work, ["--solve-threads", "1", "--max-streams", str(STREAMS + 2)])
     samples = []
     stop = threading.Event()
     try:
-        c = mc.Client(server.address, retries=0)
-        vol = c.wait_solved(c.create_volume(scene_variants([(16, 16, 12)])[0]["yaml"]))
         # A pass of 2 m at 0.2 m/s and 10 frames/s: 100 frames.
         req = render_service_pb2.RenderTrajectoryRequest(name=vol.name, render_yaml=render_yaml(160, 120, 10, 0.2))
         t0 = time.monotonic()
@@ -155,7 +150,7 @@ def run(mc, binary, work, seconds, log):
         sampler = threading.Thread(target=sample, daemon=True)
         sampler.start()
         hashes, lock = {}, threading.Lock()
-        readers = [PassReader(grpc, server.address, req, until, f"soak-{k}", hashes, lock) for k in range(STREAMS)]
+        readers = [PassReader(mc, grpc, server.address, req, until, f"soak-{k}", hashes, lock) for k in range(STREAMS)]
         churn = Churn(mc, server.address, until)
         for r in readers:
             r.start()
