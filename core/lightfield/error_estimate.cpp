@@ -100,16 +100,10 @@ struct L1 {
   double relative() const { return norm > 0.0 ? diff / norm : 0.0; }
 };
 
-}  // namespace
-
-ErrorEstimate estimate_error(const solver::SolvedVolume& volume, const solver::SolveControl& control) {
-  const LightField field(volume);
-  const Points pts = lattice(field, volume.grid);
-  return estimate_error(volume, pts.seabed, pts.water, control);
-}
-
-ErrorEstimate estimate_error(const solver::SolvedVolume& volume, const std::vector<Eigen::Vector3d>& seabed_points,
-                             const std::vector<Eigen::Vector3d>& water_points, const solver::SolveControl& control) {
+// Both entry points: the solve's own field is built once, by the caller.
+ErrorEstimate estimate_at(const solver::SolvedVolume& volume, const LightField& fine_field,
+                          const std::vector<Vec3>& seabed_points, const std::vector<Vec3>& water_points,
+                          const solver::SolveControl& control) {
   const auto t0 = std::chrono::steady_clock::now();
   ErrorEstimate e;
   const solver::SolverSettings& settings = volume.report.settings;
@@ -142,7 +136,7 @@ ErrorEstimate estimate_error(const solver::SolvedVolume& volume, const std::vect
   for (int a = 0; a < 3; ++a)
     if (e.coarse_grid[std::size_t(a)] != e.grid[std::size_t(a)])
       ratio = std::min(ratio, coarse.grid.voxel[a] / volume.grid.voxel[a]);
-  const LightField fine_field(volume), coarse_field(coarse), sparse_field(sparse);
+  const LightField coarse_field(coarse), sparse_field(sparse);
   const std::size_t b = std::size_t(band);
   L1 seabed_grid, seabed_dirs;
   std::array<L1, 3> water_grid, water_dirs;  // E_d, E_u, E_0
@@ -175,6 +169,19 @@ ErrorEstimate estimate_error(const solver::SolvedVolume& volume, const std::vect
   e.done = true;
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return e;
+}
+
+}  // namespace
+
+ErrorEstimate estimate_error(const solver::SolvedVolume& volume, const solver::SolveControl& control) {
+  const LightField field(volume);
+  const Points pts = lattice(field, volume.grid);
+  return estimate_at(volume, field, pts.seabed, pts.water, control);
+}
+
+ErrorEstimate estimate_error(const solver::SolvedVolume& volume, const std::vector<Eigen::Vector3d>& seabed_points,
+                             const std::vector<Eigen::Vector3d>& water_points, const solver::SolveControl& control) {
+  return estimate_at(volume, LightField(volume), seabed_points, water_points, control);
 }
 
 solver::Decision describe(const ErrorEstimate& e) {
