@@ -37,10 +37,10 @@ const std::array<double, kVeilNodes * 2>& gauss_nodes() {
   return nodes;
 }
 
-// Real roots of A t^2 + B t + C in (0, t_max), appended.
-void roots_in(double a, double b, double c, double t_max, std::vector<double>& out) {
+// Real roots of A t^2 + B t + C in (t_min, t_max), appended.
+void roots_in(double a, double b, double c, double t_min, double t_max, std::vector<double>& out) {
   auto keep = [&](double t) {
-    if (t > 0.0 && t < t_max) out.push_back(t);
+    if (t > t_min && t < t_max) out.push_back(t);
   };
   if (std::abs(a) < 1e-12) {
     if (std::abs(b) > 1e-300) keep(-c / b);
@@ -61,100 +61,175 @@ struct VeilSample {
   float w;
 };
 
-// The vehicle lamps' single scattering along p + s d, 0 <= s <= t:
+// A piece of a ray inside one lateral cell of a periodic domain, and that
+// cell's offset from the box (0 with open sides).
+struct CellSpan {
+  double ta, tb;
+  Eigen::Vector2i cell;
+};
+
+// Beyond this optical depth along a camera ray in uniform water the veil adds
+// less than e^-20 of its light, so the ray is not split into cells past it.
+constexpr double kVeilRayDepth = 20.0;
+
+// Splits [0, t] of p + s d (p in the box) where it crosses the periodic sides.
+void cell_spans(const LightField::Shared& sh, const Vec3& p, const Vec3& d, double t,
+                std::vector<CellSpan>& out) {
+  out.clear();
+  thread_local std::vector<double> cuts;
+  cuts.assign(1, 0.0);
+  const Vec3 lo = sh.grid.origin, ext = sh.grid.extent();
+  const bool periodic[2] = {sh.bounds.periodic_x, sh.bounds.periodic_y};
+  for (int a = 0; a < 2; ++a) {
+    if (!periodic[a] || d[a] == 0.0) continue;
+    const double u0 = (p[a] - lo[a]) / ext[a], du = d[a] / ext[a];  // cells, cells per metre
+    const double step = du > 0.0 ? 1.0 : -1.0;
+    for (double m = du > 0.0 ? std::floor(u0) + 1.0 : std::ceil(u0) - 1.0;; m += step) {
+      const double tc = (m - u0) / du;
+      if (!(tc < t)) break;
+      if (tc > 0.0) cuts.push_back(tc);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.push_back(t);
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+    if (!(cuts[c + 1] > cuts[c])) continue;
+    const Vec3 mid = p + 0.5 * (cuts[c] + cuts[c + 1]) * d;
+    Eigen::Vector2i cell = Eigen::Vector2i::Zero();
+    for (int a = 0; a < 2; ++a)
+      if (periodic[a]) cell[a] = static_cast<int>(std::floor((mid[a] - lo[a]) / ext[a]));
+    out.push_back({cuts[c], cuts[c + 1], cell});
+  }
+}
+
+// The veiled lamps' single scattering along p + s d, 0 <= s <= t:
 //   sum over lamps of integral T'(camera, x) b(x) p(mu) I F(cone) T'(lamp, x) / r^2 ds
 // with the exact phase function p and the unscaled b, attenuated with the
 // delta-M scaled K' as the solve's direct light is (Nakajima & Tanaka 1988's
 // TMS correction: the truncated peak travels with the beam). Substituting
 // s - s0 = h tan(phi) (s0 the closest approach, h its distance) absorbs the
 // inverse square (Kulla & Fajardo 2012); each piece between the cones'
-// crossings is then smooth and gets kVeilNodes Gauss-Legendre nodes.
+// crossings is then smooth and gets kVeilNodes Gauss-Legendre nodes. With
+// periodic sides, the piece of the ray in cell c sees the copies c + o for
+// the offsets o of Shared::veil_offsets, as the solve left them out.
 struct VeilIntegrator {
   const LightField::Shared& sh;
   const LightField::Pose& pose;
   const float* phase;  // sh.phase (what a camera sees) or sh.phase_truncated (irradiances)
-  int only = -1;       // >= 0: just this veil lamp
+  VeilQuery query;
+
+  Vec3 offset_of(const Eigen::Vector2i& cell) const {
+    const Vec3 ext = sh.grid.extent();
+    return {cell.x() * ext.x(), cell.y() * ext.y(), 0.0};
+  }
+  bool wanted(const Eigen::Vector2i& copy) const {
+    if (query.copy && copy != *query.copy) return false;
+    return query.skip_within < 0 || copy.cwiseAbs().maxCoeff() > query.skip_within;
+  }
 
   template <bool Uniform>
   void add(const Vec3& p, const Vec3& d, double t_end, const TauTrack* track, float* out,
            float* rate) const {
+    thread_local std::vector<CellSpan> spans;
+    const double t_veil = Uniform && sh.kt_min > 0.0 ? std::min(t_end, kVeilRayDepth / sh.kt_min) : t_end;
+    cell_spans(sh, p, d, t_veil, spans);
+    for (std::size_t li = 0; li < pose.veil_lamps.size(); ++li) {
+      if (query.lamp && li != std::size_t(*query.lamp)) continue;
+      const Lamp& lamp = pose.lamps[std::size_t(pose.veil_lamps[li])];
+      for (const CellSpan& span : spans)
+        for (const Eigen::Vector2i& off : sh.veil_offsets) {
+          const Eigen::Vector2i copy = span.cell + off;
+          if (!wanted(copy)) continue;
+          const Piece piece{li, lamp, lamp.pos + offset_of(copy), offset_of(span.cell)};
+          along<Uniform>(piece, p, d, span.ta, span.tb, track, out);
+          if (rate && span.tb == t_end) at_end<Uniform>(piece, p, d, t_end, track, rate);
+        }
+    }
+  }
+
+  // One lamp copy seen from one cell's piece of the ray; `shift` moves that
+  // cell's points into the box (the solve's grid and optical depths).
+  struct Piece {
+    std::size_t li;
+    const Lamp& lamp;
+    Vec3 pos, shift;
+  };
+
+  template <bool Uniform>
+  void along(const Piece& c, const Vec3& p, const Vec3& d, double t_begin, double t_end,
+             const TauTrack* track, float* out) const {
     const auto& gl = gauss_nodes();
     thread_local std::vector<double> cuts, pieces;
-    for (std::size_t li = 0; li < pose.veil_lamps.size(); ++li) {
-      if (only >= 0 && li != std::size_t(only)) continue;
-      const Lamp& lamp = pose.lamps[std::size_t(pose.veil_lamps[li])];
-      const Vec3 delta = p - lamp.pos;
-      const double t0 = -delta.dot(d);
-      const double h = std::sqrt(std::max(delta.squaredNorm() - t0 * t0, 1e-6));
-      cuts.clear();
-      cuts.push_back(0.0);
-      if (lamp.spot) {
-        const double al = delta.dot(lamp.axis), be = d.dot(lamp.axis), ga = delta.dot(d),
-                     de = delta.squaredNorm();
-        for (double cc : {lamp.cos_inner, lamp.cos_outer}) {
-          const double c2 = cc * cc;
-          roots_in(be * be - c2, 2.0 * (al * be - c2 * ga), al * al - c2 * de, t_end, cuts);
-        }
-        std::sort(cuts.begin() + 1, cuts.end());
+    const Lamp& lamp = c.lamp;
+    const Vec3 delta = p - c.pos;
+    const double t0 = -delta.dot(d);
+    const double h = std::sqrt(std::max(delta.squaredNorm() - t0 * t0, 1e-6));
+    cuts.clear();
+    cuts.push_back(t_begin);
+    if (lamp.spot) {
+      const double al = delta.dot(lamp.axis), be = d.dot(lamp.axis), ga = delta.dot(d),
+                   de = delta.squaredNorm();
+      for (double cc : {lamp.cos_inner, lamp.cos_outer}) {
+        const double c2 = cc * cc;
+        roots_in(be * be - c2, 2.0 * (al * be - c2 * ga), al * al - c2 * de, t_begin, t_end, cuts);
       }
-      cuts.push_back(t_end);
-      // Pieces short enough that the angle and the attenuation change little
-      // across each (kMaxPhi radians, kMaxTau optical depth).
-      pieces.clear();
-      for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
-        if (!(cuts[c + 1] > cuts[c])) continue;
-        const double pa = std::atan2(cuts[c] - t0, h), pb = std::atan2(cuts[c + 1] - t0, h);
-        const int m = std::clamp(static_cast<int>(std::ceil((pb - pa) / kMaxPhi)), 1, 16);
-        for (int i = 0; i < m; ++i) {
-          const double ta = i == 0 ? cuts[c] : t0 + h * std::tan(pa + (pb - pa) * i / m);
-          const double tb =
-              i == m - 1 ? cuts[c + 1] : t0 + h * std::tan(pa + (pb - pa) * (i + 1) / m);
-          const int n =
-              std::clamp(static_cast<int>(std::ceil(sh.kt_max * (tb - ta) / kMaxTau)), 1, 16);
-          for (int j = 0; j < n; ++j) pieces.push_back(ta + (tb - ta) * j / n);
-        }
+      std::sort(cuts.begin() + 1, cuts.end());
+    }
+    cuts.push_back(t_end);
+    // Pieces short enough that the angle and the attenuation change little
+    // across each (kMaxPhi radians, kMaxTau optical depth).
+    pieces.clear();
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      if (!(cuts[k + 1] > cuts[k])) continue;
+      const double pa = std::atan2(cuts[k] - t0, h), pb = std::atan2(cuts[k + 1] - t0, h);
+      const int m = std::clamp(static_cast<int>(std::ceil((pb - pa) / kMaxPhi)), 1, 16);
+      for (int i = 0; i < m; ++i) {
+        const double ta = i == 0 ? cuts[k] : t0 + h * std::tan(pa + (pb - pa) * i / m);
+        const double tb = i == m - 1 ? cuts[k + 1] : t0 + h * std::tan(pa + (pb - pa) * (i + 1) / m);
+        const int n = std::clamp(static_cast<int>(std::ceil(sh.kt_max * (tb - ta) / kMaxTau)), 1, 16);
+        for (int j = 0; j < n; ++j) pieces.push_back(ta + (tb - ta) * j / n);
       }
-      pieces.push_back(t_end);
-      std::size_t cursor = 0;
-      for (std::size_t piece = 0; piece + 1 < pieces.size(); ++piece) {
-        const double ta = pieces[piece], tb = pieces[piece + 1];
-        if (!(tb > ta)) continue;
-        const double tm = 0.5 * (ta + tb);
-        if (lamp.falloff((delta + tm * d).normalized().dot(lamp.axis)) <= 0.0) continue;
-        const double pa = std::atan2(ta - t0, h), pb = std::atan2(tb - t0, h);
-        const double mid = 0.5 * (pa + pb), half = 0.5 * (pb - pa);
-        for (int i = 0; i < kVeilNodes; ++i) {
-          const double phi = mid + half * gl[2 * i];
-          const double sn = std::sin(phi), cs = std::cos(phi);
-          const double ts = t0 + h * sn / cs, r = h / cs;
-          const double f = lamp.falloff((delta + ts * d).dot(lamp.axis) / r);
-          if (f <= 0.0) continue;
-          // ds / r^2 = dphi / h.
-          const double w = gl[2 * i + 1] * half / h * f;
-          point<Uniform>(li, lamp, {p + ts * d, ts, r, -sn, static_cast<float>(w)}, track, cursor,
-                         out);
-        }
-      }
-      if (rate) {
-        // The integrand at t_end (per metre of ray).
-        const Vec3 x = p + t_end * d;
-        const double r = std::max((x - lamp.pos).norm(), 1e-3);
-        const double f = lamp.falloff((x - lamp.pos).dot(lamp.axis) / r);
-        if (f > 0.0) {
-          std::size_t end_cursor = 0;
-          point<Uniform>(li, lamp,
-                         {x, t_end, r, -(t_end - t0) / r, static_cast<float>(f / (r * r))}, track,
-                         end_cursor, rate);
-        }
+    }
+    pieces.push_back(t_end);
+    std::size_t cursor = 0;
+    for (std::size_t piece = 0; piece + 1 < pieces.size(); ++piece) {
+      const double ta = pieces[piece], tb = pieces[piece + 1];
+      if (!(tb > ta)) continue;
+      const double tm = 0.5 * (ta + tb);
+      if (lamp.falloff((delta + tm * d).normalized().dot(lamp.axis)) <= 0.0) continue;
+      const double pa = std::atan2(ta - t0, h), pb = std::atan2(tb - t0, h);
+      const double mid = 0.5 * (pa + pb), half = 0.5 * (pb - pa);
+      for (int i = 0; i < kVeilNodes; ++i) {
+        const double phi = mid + half * gl[2 * i];
+        const double sn = std::sin(phi), cs = std::cos(phi);
+        const double ts = t0 + h * sn / cs, r = h / cs;
+        const double f = lamp.falloff((delta + ts * d).dot(lamp.axis) / r);
+        if (f <= 0.0) continue;
+        // ds / r^2 = dphi / h.
+        const double w = gl[2 * i + 1] * half / h * f;
+        point<Uniform>(c, {p + ts * d, ts, r, -sn, static_cast<float>(w)}, track, cursor, out);
       }
     }
   }
 
+  // The integrand at t_end (per metre of ray).
+  template <bool Uniform>
+  void at_end(const Piece& c, const Vec3& p, const Vec3& d, double t_end, const TauTrack* track,
+              float* rate) const {
+    const Vec3 x = p + t_end * d;
+    const double r = std::max((x - c.pos).norm(), 1e-3);
+    const double f = c.lamp.falloff((x - c.pos).dot(c.lamp.axis) / r);
+    if (f <= 0.0) return;
+    const double t0 = -(p - c.pos).dot(d);
+    std::size_t end_cursor = 0;
+    point<Uniform>(c, {x, t_end, r, -(t_end - t0) / r, static_cast<float>(f / (r * r))}, track, end_cursor,
+                   rate);
+  }
+
   // Adds w I b p(mu) T'(camera) T'(lamp) at one point of the ray.
   template <bool Uniform>
-  void point(std::size_t li, const Lamp& lamp, const VeilSample& at, const TauTrack* track,
-             std::size_t& cursor, float* out) const {
-    const Vec3& x = at.x;
+  void point(const Piece& c, const VeilSample& at, const TauTrack* track, std::size_t& cursor,
+             float* out) const {
     const double ts = at.ts, r = at.r, mu = at.mu;
     const float w = at.w;
     const int s = sh.stride;
@@ -162,7 +237,7 @@ struct VeilIntegrator {
         std::sqrt(std::sqrt(std::clamp(0.5 * (1.0 - mu), 0.0, 1.0))) * (kPhaseEntries - 1);
     const int i0 = std::min(static_cast<int>(u), kPhaseEntries - 2);
     const auto fu = static_cast<float>(u - i0);
-    const float* intensity = lamp.intensity.data();
+    const float* intensity = c.lamp.intensity.data();
     if constexpr (Uniform) {
       const float* p0 = phase + std::size_t(i0) * s;
       const float* p1 = p0 + s;
@@ -173,6 +248,7 @@ struct VeilIntegrator {
         out[k] += w * intensity[k] * sh.sigma_s[k] * ph * t[k];
       }
     } else {
+      const Vec3 x = at.x - c.shift;  // in the box
       const auto cell = sh.grid.locate(x);
       const std::size_t v = sh.grid.index(cell[0], cell[1], cell[2]);
       const float* p0 = phase + (std::size_t(sh.voxel_kind[v]) * kPhaseEntries + i0) * s;
@@ -180,7 +256,7 @@ struct VeilIntegrator {
       const float* b = sh.sigma_s.data() + v * s;
       float tau_cam[kMaxStride], tau_lamp[kMaxStride];
       track->at(ts, cursor, tau_cam);
-      pose.lamp_tau[li]->lookup(x, tau_lamp);
+      pose.lamp_tau[c.li]->lookup(x, tau_lamp);
       for (int k = 0; k < s; ++k) {
         float ph = p0[k] + fu * (p1[k] - p0[k]);
         if (sh.mineral_kind >= 0) {
@@ -237,8 +313,7 @@ void add_veil(const LightField::Shared& sh, const LightField::Pose& pose, const 
   if (!query.lamp) add_sun_veil(sh, pose, ray, into, query.phase);
   if (pose.veil_lamps.empty()) return;
   const VeilIntegrator veil{
-      sh, pose, query.phase == VeilPhase::truncated ? sh.phase_truncated.data() : sh.phase.data(),
-      query.lamp.value_or(-1)};
+      sh, pose, query.phase == VeilPhase::truncated ? sh.phase_truncated.data() : sh.phase.data(), query};
   if (sh.uniform)
     veil.add<true>(ray.p, ray.d, ray.t, nullptr, into.out, into.rate);
   else
@@ -265,12 +340,12 @@ void LightField::add_lamp_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& 
 }
 
 void LightField::veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int lamp,
-                           int depth, float* out) const {
+                           const Eigen::Vector2i& copy, int depth, float* out) const {
   const Shared& s = *shared_;
   const RayStop stop = trace(p, from);
   TauTrack& track = ray_track;
   track_ray(s, p, from, stop.t, track);
-  add_veil(s, *pose_, {p, from, stop.t}, track, {out, nullptr}, {VeilPhase::truncated, lamp});
+  add_veil(s, *pose_, {p, from, stop.t}, track, {out, nullptr}, {VeilPhase::truncated, lamp, copy});
   // What the water surface reflects down along -from came up along its mirror.
   if (stop.end != RayEnd::top || !s.bounds.water_surface || depth >= 3) return;
   const auto r =
@@ -279,8 +354,14 @@ void LightField::veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from
   mirror.z() = -mirror.z();
   Vec3 q = stop.point;
   q.z() = std::min(q.z(), s.grid.origin.z() + s.grid.extent().z() - 1e-9 * s.grid.voxel.z());
+  // The mirrored ray starts again in the box: the copy is named from its cell.
+  Eigen::Vector2i cell = Eigen::Vector2i::Zero();
+  const Vec3 end = p + stop.t * from, lo = s.grid.origin, ext = s.grid.extent();
+  for (int a = 0; a < 2; ++a)
+    if (a == 0 ? s.bounds.periodic_x : s.bounds.periodic_y)
+      cell[a] = static_cast<int>(std::floor((end[a] - lo[a]) / ext[a]));
   float up[kMaxStride] = {}, t[kMaxStride];
-  veil_into(q, mirror, lamp, depth + 1, up);
+  veil_into(q, mirror, lamp, copy - cell, depth + 1, up);
   transmit(s, p, from, stop.t, t);
   for (int k = 0; k < s.stride; ++k) out[k] += r * t[k] * up[k];
 }

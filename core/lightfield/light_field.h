@@ -133,10 +133,11 @@ class LightField {
                      bool with_veil, std::span<float> out, RayStop* stop) const;
   void end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, int depth, bool with_veil,
                        std::span<float> out) const;
-  // Adds veil lamp `lamp`'s first scattering arriving at p from `from`, with
-  // the truncated phase functions, and what the water surface reflects of it.
-  void veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int lamp, int depth,
-                 float* out) const;
+  // Adds the first scattering of veil lamp `lamp`'s copy `copy` (cells from
+  // the lamp; 0 with open sides) arriving at p from `from`, with the truncated
+  // phase functions, and what the water surface reflects of it.
+  void veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int lamp,
+                 const Eigen::Vector2i& copy, int depth, float* out) const;
 
   std::shared_ptr<const Shared> shared_;
   std::shared_ptr<const Pose> pose_;

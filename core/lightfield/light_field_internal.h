@@ -199,6 +199,11 @@ struct LightField::Shared {
   double solve_heading = 0.0;
   std::vector<detail::Vec3>
       lamp_offsets;  // the lamps' periodic copies (solver::lamp_images); {0} with open sides
+  // The veiled lamps' copies around a point that the veil computes
+  // (SolvedVolume::veil_cells), as cells from the point's own: (0, 0) first.
+  int veil_cells = 0;
+  std::vector<Eigen::Vector2i> veil_offsets;
+  double kt_min = 0.0;  // the clearest solved band's K' (uniform water), 1/m
   // Uniform water: e^{-K' s} per band over s in steps of kAttenuationStep, to
   // twice the domain's diagonal ([entry][stride]): direct light and the veil.
   std::vector<float> attenuation;
@@ -273,9 +278,13 @@ enum class VeilPhase { exact, truncated };
 
 // Which veil a ray gathers: with which phase functions, and from every veil
 // lamp or from one.
+// With periodic sides a lamp's copies are named by their cell, (i, j) boxes
+// away from the lamp in x and y.
 struct VeilQuery {
   VeilPhase phase = VeilPhase::exact;
-  std::optional<int> lamp;  // an index into Pose::veil_lamps; empty: every veil lamp
+  std::optional<int> lamp;             // an index into Pose::veil_lamps; empty: every veil lamp
+  std::optional<Eigen::Vector2i> copy;  // only this copy of each lamp
+  int skip_within = -1;                 // >= 0: leave out the copies within this many cells
 };
 
 // Optical depth of every band along a straight path inside the grid.

@@ -60,6 +60,12 @@ LightField::Shared::Shared(const solver::SolvedVolume& v)
   uniform = std::all_of(media.begin(), media.end(),
                         [](const solver::BandMedium& m) { return m.stride == 0; });
   lamp_offsets = solver::lamp_images(grid, bounds, media, solver::kFrameLampImageDepth);
+  veil_cells = v.veil_cells;
+  const int nx = bounds.periodic_x ? veil_cells : 0, ny = bounds.periodic_y ? veil_cells : 0;
+  veil_offsets.push_back(Eigen::Vector2i::Zero());
+  for (int j = -ny; j <= ny; ++j)
+    for (int i = -nx; i <= nx; ++i)
+      if (i || j) veil_offsets.emplace_back(i, j);
   const std::size_t cells = uniform ? 1 : grid.count();
   kt.assign(cells * stride, 0.0f);
   c.assign(cells * stride, 0.0f);
@@ -72,6 +78,7 @@ LightField::Shared::Shared(const solver::SolvedVolume& v)
       const std::size_t mi = m.at(i);
       kt[i * stride + k] = static_cast<float>(m.sigma_t[mi]);
       if (!v.bands[k].skipped) kt_max = std::max(kt_max, m.sigma_t[mi]);
+      if (!v.bands[k].skipped && (kt_min == 0.0 || m.sigma_t[mi] < kt_min)) kt_min = m.sigma_t[mi];
       c[i * stride + k] = static_cast<float>(m.sigma_a[mi] + m.sigma_s_unscaled[mi]);
       sigma_s[i * stride + k] = static_cast<float>(m.sigma_s_unscaled[mi]);
     }

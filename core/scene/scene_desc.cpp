@@ -252,6 +252,7 @@ std::string summary(const SceneDesc& s) {
   if (s.solver.max_orders) os << ", max orders " << *s.solver.max_orders;
   if (s.solver.delta_m) os << ", delta-M " << (*s.solver.delta_m ? "on" : "off");
   if (s.solver.voxel_optical_depth) os << ", voxel optical depth " << *s.solver.voxel_optical_depth;
+  if (s.solver.veil_cells) os << ", veil cells " << *s.solver.veil_cells;
   os << '\n';
   return os.str();
 }

@@ -272,11 +272,14 @@ struct SolverDesc {
   // The largest optical depth (scaled extinction K' times the voxel's side)
   // the planner lets a voxel have, on every axis (docs/solver.md, the grid).
   std::optional<double> voxel_optical_depth;
+  // Periodic sides: the cells of a lamp's copies around a point whose first
+  // scattering frames compute exactly (docs/solver.md, the veil).
+  std::optional<int> veil_cells;
 
   template <class A, class Self>
   static void fields(A& a, Self& s) {
     a(s.quality, s.grid, s.quadrature, s.sn_order, s.polar, s.azimuthal, s.sh_order, s.tolerance, s.max_orders, s.delta_m,
-      s.voxel_optical_depth);
+      s.voxel_optical_depth, s.veil_cells);
   }
 };
 

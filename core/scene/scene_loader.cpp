@@ -1185,6 +1185,9 @@ void Loader::solver(MapReader& top, SceneDesc& s) {
   if (auto v = m.number("voxel_optical_depth")) {
     if (check_range(*v, Range::open_closed(0.0, 10.0), m.path("voxel_optical_depth"), d_)) sv.voxel_optical_depth = *v;
   }
+  if (auto v = m.integer("veil_cells")) {
+    if (check_range(*v, Range::closed(0, 8), m.path("veil_cells"), d_)) sv.veil_cells = *v;
+  }
   m.finish();
 }
 

@@ -17,7 +17,8 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 // Adds one light's first scattering (its direct beam's collisions, scattered
 // by the truncated phase function) to source (ncoef x voxels).
-void add_first_scattering(const Context& ctx, const LightLoad& light, int nb, int band,
+void add_first_scattering(const Context& ctx, const std::vector<double>& collided,
+                          const std::vector<Eigen::Vector3d>& flows, int nb, int band,
                           const SweepSetup& s, Eigen::MatrixXf& source) {
   const Grid& g = ctx.grid;
   const BandMedium& m = ctx.media[band];
@@ -25,11 +26,11 @@ void add_first_scattering(const Context& ctx, const LightLoad& light, int nb, in
   std::vector<double> y(static_cast<std::size_t>(s.ncoef));
   const double inv_v = 1.0 / g.volume();
   for (std::size_t v = 0; v < g.count(); ++v) {
-    const double c = light.collided[v * nb + band];
+    const double c = collided[v * nb + band];
     if (c <= 0.0) continue;
     double all = 0.0;
-    for (int k = 0; k < nb; ++k) all += light.collided[v * nb + k];
-    const Eigen::Vector3d& flow = light.flow[v];
+    for (int k = 0; k < nb; ++k) all += collided[v * nb + k];
+    const Eigen::Vector3d& flow = flows[v];
     const double fn = flow.norm();
     // The beams' spread in this voxel as an HG-like cone of mean cosine gbar:
     // a far voxel sees one direction (gbar = 1), the lamp's own voxel all of them.
@@ -61,9 +62,14 @@ void first_order(const Context& ctx, const LightSet& set, int band, const SweepS
   b.set_zero();
   veiled.setZero(b.source.rows(), b.source.cols());
   const double inv_v = 1.0 / g.volume();
-  for (std::size_t i = 0; i < direct.lights.size(); ++i)
-    add_first_scattering(ctx, direct.lights[i], nb, band, s,
+  // A veiled lamp's far copies (periodic sides) stay in the solve.
+  for (std::size_t i = 0; i < direct.lights.size(); ++i) {
+    const LightLoad& light = direct.lights[i];
+    add_first_scattering(ctx, light.collided, light.flow, nb, band, s,
                          i < set.veiled.size() && set.veiled[i] ? veiled : b.source);
+    if (!light.far_collided.empty())
+      add_first_scattering(ctx, light.far_collided, light.far_flow, nb, band, s, b.source);
+  }
   b.source += veiled;
   for (std::size_t v = 0; v < g.count(); ++v) {
     const double q = direct.object_reflected[v * nb + band];
@@ -227,8 +233,9 @@ void BandSolver::tally(const LightSet& set, BandReport& rep) const {
   for (const auto& light : set.direct.lights)
     for (std::size_t v = 0; v < g.count(); ++v) {
       const std::size_t mv = m.at(v);
-      if (m.sigma_t[mv] > 0.0)
-        direct_absorbed += light.collided[v * nb + band_] * m.sigma_a[mv] / m.sigma_t[mv];
+      const double collided =
+          light.collided[v * nb + band_] + (light.far_collided.empty() ? 0.0 : light.far_collided[v * nb + band_]);
+      if (m.sigma_t[mv] > 0.0) direct_absorbed += collided * m.sigma_a[mv] / m.sigma_t[mv];
     }
   double seabed_direct_absorbed = 0.0;
   for (std::size_t c = 0; c < setup_.seabed_albedo.size(); ++c)

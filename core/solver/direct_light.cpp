@@ -24,15 +24,21 @@ double triangle_solid_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
 // Tracks one ray's power per band through the grid until it is spent or leaves.
 class RayTracer {
  public:
+  // near_cells >= 0: collisions more than near_cells cells from where the ray
+  // started (in x or y) go to the light's far part.
   RayTracer(const Grid& g, const scene::Boundaries& b, const std::vector<BandMedium>& media,
-            const scene::ObjectSet& objects, DirectLoad& load, LightLoad& light)
-      : g_(g), b_(b), media_(media), objects_(objects), load_(load), light_(light), nb_(static_cast<int>(media.size())) {}
+            const scene::ObjectSet& objects, DirectLoad& load, LightLoad& light, int near_cells = -1)
+      : g_(g), b_(b), media_(media), objects_(objects), load_(load), light_(light), nb_(static_cast<int>(media.size())),
+        near_cells_(near_cells) {}
 
   void trace(Vec3 p, Vec3 d, std::vector<double> w) {
     double w0 = 0.0;
     for (double x : w) w0 += x;
     if (!(w0 > 0.0)) return;
     const double t_far = 1e3 * g_.extent().norm();
+    // The cells the ray has crossed before this leg (reflections restart p in the box).
+    Eigen::Vector2d cells_before = Eigen::Vector2d::Zero();
+    const Vec3 lo = g_.origin, ext = g_.extent();
     for (int bounce = 0; bounce < 64; ++bounce) {
       double t_obj = t_far;
       std::optional<scene::Hit> hit;
@@ -41,17 +47,27 @@ class RayTracer {
         if (hit) t_obj = hit->t;
       }
       bool spent = false;
+      double t_leg = 0.0;
       const MarchEnd end = march(g_, b_.periodic_x, b_.periodic_y, p, d, t_obj, [&](std::size_t v, double len) {
+        bool far = false;
+        if (near_cells_ >= 0) {
+          const Vec3 mid = p + (t_leg + 0.5 * len) * d;
+          const double cx = cells_before.x() + std::floor((mid.x() - lo.x()) / ext.x());
+          const double cy = cells_before.y() + std::floor((mid.y() - lo.y()) / ext.y());
+          far = std::max(std::abs(cx), std::abs(cy)) > near_cells_;
+        }
+        t_leg += len;
+        double* collided = (far ? light_.far_collided : light_.collided).data() + v * nb_;
         double left = 0.0, dep_sum = 0.0;
         for (int k = 0; k < nb_; ++k) {
           const BandMedium& m = media_[k];
           const double dep = w[k] * -std::expm1(-m.sigma_t[m.at(v)] * len);
-          light_.collided[v * nb_ + k] += dep;
+          collided[k] += dep;
           w[k] -= dep;
           dep_sum += dep;
           left += w[k];
         }
-        light_.flow[v] += dep_sum * d;
+        (far ? light_.far_flow : light_.flow)[v] += dep_sum * d;
         spent = left < 1e-13 * w0;
         return !spent;
       });
@@ -90,10 +106,12 @@ class RayTracer {
         // The march went on across periodic sides without moving p back into
         // the box; the next one starts where p is, so move it there (march
         // clamps a start outside the box to the nearest edge voxel).
-        const Vec3 lo = g_.origin, ext = g_.extent();
         for (int a = 0; a < 2; ++a)
-          if (a == 0 ? b_.periodic_x : b_.periodic_y)
+          if (a == 0 ? b_.periodic_x : b_.periodic_y) {
+            const double cells = std::floor((p[a] - lo[a]) / ext[a]);
+            cells_before[a] += cells;
             p[a] = lo[a] + std::fmod(std::fmod(p[a] - lo[a], ext[a]) + ext[a], ext[a]);
+          }
         continue;
       }
       for (int k = 0; k < nb_; ++k) load_.tallies[k].escaped += w[k];
@@ -110,6 +128,7 @@ class RayTracer {
   DirectLoad& load_;
   LightLoad& light_;
   int nb_;
+  int near_cells_;
 };
 
 void load_lamp(const scene::LampDesc& lamp, const scene::VehicleDesc& vehicle, const Grid& g,
@@ -185,7 +204,12 @@ DirectLoad load_direct(const scene::SceneDesc& scene, const Grid& g,
       LightLoad& ll = load.lights.emplace_back();
       ll.collided.assign(g.count() * nb, 0.0);
       ll.flow.assign(g.count(), Vec3::Zero());
-      RayTracer tracer(g, b, media, objects, load, ll);
+      const bool split = options.near_cells >= 0 && (b.periodic_x || b.periodic_y);
+      if (split) {
+        ll.far_collided.assign(g.count() * nb, 0.0);
+        ll.far_flow.assign(g.count(), Vec3::Zero());
+      }
+      RayTracer tracer(g, b, media, objects, load, ll, split ? options.near_cells : -1);
       load_lamp(*lamp, scene.vehicle, g, s, tracer, load);
     } else if (const auto* sun = std::get_if<scene::SunDesc>(&light.light)) {
       LightLoad& ll = load.lights.emplace_back();

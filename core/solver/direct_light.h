@@ -17,9 +17,14 @@
 namespace murk::solver {
 
 // Collisions of one light's direct beam, for every band.
+// With periodic sides and LoadOptions::near_cells >= 0, a lamp's collisions are
+// kept in two parts: those of its copies within near_cells cells of the voxel
+// (in x and y; the lamp itself is cell 0), and those of the farther copies.
 struct LightLoad {
   std::vector<double> collided;        // W, [voxel * bands + band]
   std::vector<Eigen::Vector3d> flow;   // per voxel: sum of collided power (all bands) x direction
+  std::vector<double> far_collided;    // the farther copies' part; empty unless split
+  std::vector<Eigen::Vector3d> far_flow;
 };
 
 struct DirectTallies {  // per band, W
@@ -36,6 +41,7 @@ struct DirectLoad {
 
 struct LoadOptions {
   int rays_per_patch = 4;  // per axis, per boundary face cell (lamps) or top cell (sun)
+  int near_cells = -1;     // periodic sides, >= 0: split each lamp's collisions (LightLoad)
 };
 
 DirectLoad load_direct(const scene::SceneDesc& scene, const Grid& grid,

@@ -105,6 +105,7 @@ SolverSettings resolve_settings(const scene::SceneDesc& scene) {
   if (sv.azimuthal) s.azimuthal = *sv.azimuthal;
   if (sv.tolerance) s.tolerance = *sv.tolerance;
   if (sv.max_orders) s.max_orders = *sv.max_orders;
+  if (sv.veil_cells) s.veil_cells = *sv.veil_cells;
   return s;
 }
 
@@ -371,16 +372,51 @@ bool is_world_lamp(const scene::LightDesc& l) {
 }
 bool is_sun(const scene::LightDesc& l) { return std::holds_alternative<scene::SunDesc>(l.light); }
 
+// Periodic sides: how many cells of a veiled lamp's copies the veil computes
+// around each point. The copies beyond N cells are at least N L away (L the
+// shortest periodic side), so their share of a point's first scattering goes
+// as E1(K' N L) (an inverse square summed over a plane of copies): N is the
+// smallest with K' N L >= kVeilCopyDepth in the clearest band, at most
+// kMaxVeilCells (the veil's cost grows as (2N + 1)^2). In water that varies
+// the veil has the optical depth to the lamp itself only, so N = 0.
+constexpr double kVeilCopyDepth = 3.0;  // E1(3) = 0.013
+constexpr int kMaxVeilCells = 2;
+
+int plan_veil_cells(const Context& ctx, SolveReport& report) {
+  const scene::Boundaries& b = ctx.bounds;
+  const Eigen::Vector3d size = ctx.grid.extent();
+  const double side = std::min(b.periodic_x ? size.x() : 1e300, b.periodic_y ? size.y() : 1e300);
+  double k_min = 1e300;
+  for (const auto& m : ctx.media)
+    for (double k : m.sigma_t) k_min = std::min(k_min, k);
+  const bool uniform = ctx.media.front().stride == 0;
+  int n = 0;
+  std::ostringstream why;
+  if (!uniform) {
+    why << "the water varies: the veil has the optical depth to each lamp, not to its copies";
+  } else if (ctx.settings.veil_cells >= 0) {
+    n = ctx.settings.veil_cells;
+    why << "solver.veil_cells";
+  } else {
+    n = std::clamp(static_cast<int>(std::ceil(kVeilCopyDepth / std::max(k_min * side, 1e-9))), 1, kMaxVeilCells);
+    why << "copies beyond " << n << " cells are at least " << n * side << " m away, " << n * side * k_min
+        << " optical depths (the rule asks " << kVeilCopyDepth << ", at most " << kMaxVeilCells << " cells)";
+  }
+  report.decisions.push_back({"lamp copies", why.str(),
+                              "the veil computes the copies within " + std::to_string(n) +
+                                  " cells of each point; the farther copies' first scattering stays in the solve"});
+  return n;
+}
+
 // Which lights frames take apart: the vehicle lamps (solved apart, moved
 // with the vehicle) and the world lamps' first scattering (the veil).
 void decide_splits(const Context& ctx, const scene::SceneDesc& scene, SolvedVolume& vol, SolveReport& report) {
   vol.vehicle_split = ctx.settings.split_vehicle_lamps &&
                       std::any_of(scene.lights.begin(), scene.lights.end(), is_vehicle_lamp);
-  // The veil follows no periodic copies of a lamp, so in a periodic slab the
-  // world lamps' first scattering stays in the solve.
   const bool world_lamps = std::any_of(scene.lights.begin(), scene.lights.end(), is_world_lamp);
   const bool periodic = ctx.bounds.periodic_x || ctx.bounds.periodic_y;
-  vol.world_split = ctx.settings.split_world_lamps && world_lamps && !periodic;
+  vol.world_split = ctx.settings.split_world_lamps && world_lamps;
+  vol.veil_cells = periodic && (vol.world_split || vol.vehicle_split) ? plan_veil_cells(ctx, report) : 0;
   // The sun's first scattering along a ray has a closed form in uniform water;
   // in water that varies it stays in the solve.
   const bool sun = std::any_of(scene.lights.begin(), scene.lights.end(), is_sun);
@@ -394,25 +430,22 @@ void decide_splits(const Context& ctx, const scene::SceneDesc& scene, SolvedVolu
                        "frames compute it along each ray with the exact phase function; the volume stores orders >= 2"}
             : Decision{"sun", "the water varies", "its first scattering stays in the solve (SH order " +
                                                         std::to_string(ctx.settings.sh_order) + ")"});
-  if (world_lamps && ctx.settings.split_world_lamps)
-    report.decisions.push_back(
-        vol.world_split
-            ? Decision{"world lamps",
-                       "a camera sees their first scattering at every angle of the phase function, "
-                       "which SH order " +
-                           std::to_string(ctx.settings.sh_order) + " truncates",
-                       "frames compute it along each ray with the exact phase function; the volume "
-                       "stores orders >= 2"}
-            : Decision{"world lamps", "periodic sides: frames would miss the lamps' copies",
-                       "their first scattering stays in the solve (SH order " +
-                           std::to_string(ctx.settings.sh_order) + ")"});
+  if (vol.world_split)
+    report.decisions.push_back({"world lamps",
+                                "a camera sees their first scattering at every angle of the phase function, "
+                                "which SH order " +
+                                    std::to_string(ctx.settings.sh_order) + " truncates",
+                                "frames compute it along each ray with the exact phase function; the volume "
+                                "stores orders >= 2"});
 }
 
 // The direct light of every light, loaded into the sets solved one after another.
 void load_light_sets(Context& ctx, const scene::SceneDesc& scene, const SolvedVolume& vol, SolveReport& report) {
   const auto t_phase = Clock::now();
   const scene::ObjectSet objects(scene);
-  const LoadOptions load_options{ctx.settings.rays_per_patch};
+  const bool periodic = ctx.bounds.periodic_x || ctx.bounds.periodic_y;
+  const bool veiled_lamps = vol.world_split || vol.vehicle_split;
+  const LoadOptions load_options{ctx.settings.rays_per_patch, periodic && veiled_lamps ? vol.veil_cells : -1};
   auto make_set = [&](const scene::SceneDesc& sc, bool vehicle, bool sky) {
     LightSet set{load_direct(sc, ctx.grid, ctx.bounds, ctx.media, objects, load_options), vehicle, sky, {}};
     // One entry per direct load: lamps and suns have one, the sky none.

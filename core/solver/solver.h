@@ -44,8 +44,12 @@ struct SolverSettings {
   bool split_vehicle_lamps = true;
   // Leave the world lamps' first scattering out of the stored source: frames
   // compute it along each ray with the exact phase function, which no SH order
-  // carries in forward-peaked water (docs/solver.md). Open sides only.
+  // carries in forward-peaked water (docs/solver.md).
   bool split_world_lamps = true;
+  // Periodic sides: how many cells of a veiled lamp's copies around a point
+  // the veil computes exactly; the farther copies' first scattering stays in
+  // the solve. -1: the planner's rule (decide_splits, docs/solver.md).
+  int veil_cells = -1;
   // Leave the sun's first scattering out of the stored source too: frames
   // compute it along each ray with the exact phase function, whose backward
   // lobe SH order 1 cannot carry (docs/solver.md). Uniform water only.
@@ -130,6 +134,10 @@ struct SolvedVolume {
   bool world_split = false;
   // `source` leaves out the sun's first scattering; frames compute it along rays.
   bool sun_split = false;
+  // Periodic sides: `source` leaves out the veiled lamps' first scattering from
+  // their copies within veil_cells cells of each point (the lamp itself is
+  // cell 0) and keeps the farther copies'. Frames integrate the same copies.
+  int veil_cells = 0;
   std::vector<SolvedBand> bands;
   SolveReport report;
 };

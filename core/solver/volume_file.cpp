@@ -115,6 +115,7 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
   w.pod<std::uint8_t>(v.vehicle_split);
   w.pod<std::uint8_t>(v.world_split);
   w.pod<std::uint8_t>(v.sun_split);
+  w.pod<std::int32_t>(v.veil_cells);
   w.pod<std::int32_t>(static_cast<std::int32_t>(v.bands.size()));
   for (const auto& b : v.bands) {
     const BandMedium& m = b.medium;
@@ -140,7 +141,7 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
   for (int n : {static_cast<int>(s.quadrature), s.sn_order, s.polar, s.azimuthal, s.sh_order, s.max_orders,
                 static_cast<int>(s.delta_m), static_cast<int>(s.acceleration), s.rays_per_patch,
                 static_cast<int>(s.split_vehicle_lamps), static_cast<int>(s.split_world_lamps),
-                static_cast<int>(s.split_sun)})
+                static_cast<int>(s.split_sun), s.veil_cells})
     w.pod<std::int32_t>(n);
   w.pod(s.tolerance);
   w.str(r.quadrature);
@@ -208,6 +209,8 @@ SolvedVolume read_volume(const std::string& path) {
   v.vehicle_split = r.pod<std::uint8_t>() != 0;
   v.world_split = r.pod<std::uint8_t>() != 0;
   v.sun_split = r.pod<std::uint8_t>() != 0;
+  v.veil_cells = r.pod<std::int32_t>();
+  if (v.veil_cells < 0 || v.veil_cells > 64) throw std::runtime_error(path + ": veil cells out of range");
   const int nb = r.pod<std::int32_t>();
   for (int k = 0; k < nb; ++k) {
     SolvedBand b;
@@ -245,6 +248,7 @@ SolvedVolume read_volume(const std::string& path) {
   s.split_vehicle_lamps = r.pod<std::int32_t>() != 0;
   s.split_world_lamps = r.pod<std::int32_t>() != 0;
   s.split_sun = r.pod<std::int32_t>() != 0;
+  s.veil_cells = r.pod<std::int32_t>();
   s.tolerance = r.pod<double>();
   rep.quadrature = r.str();
   rep.voxels = r.pod<std::uint64_t>();

@@ -139,38 +139,43 @@ TEST(Solver, PeriodicSlabMatchesAnOpenSlabFilledWithTheLampsCopies) {
   // differ by the copies further out and the light lost through the open
   // sides (both below 1 % here) and by their discretisations (the periodic
   // solve carries the copies' light across its sides, the open one inside).
-  // Both keep the lamps' first scattering in the solve, so that they differ
-  // only there (a periodic solve cannot leave it to the frames' veil).
+  // Twice: with the lamps' first scattering in the solve, and left to the
+  // veil, which in the periodic slab then integrates the copies within 2
+  // cells (veil_cells), the open slab's 25 lamps.
   const std::string water = R"(
 water: {absorption: 0.6, scattering: 0.9, phase: {type: henyey_greenstein, g: 0.6}}
 seabed: {albedo: 0.3}
 spectrum: {bands: [500]}
 )";
-  const SolvedVolume periodic = solve_yaml(water + R"(
-domain: {size: [2, 2, 2], origin: [-1, -1, 0], lateral: periodic}
-lights: [{type: point, position: [0, 0, 1.6], power_w: 20}]
-solver: {grid: [6, 6, 6], directions: S8, sh_order: 3}
-)",
-                                           1e-6);
   std::string copies = "lights:\n";
   for (int i = -2; i <= 2; ++i)
     for (int j = -2; j <= 2; ++j)
       copies += "  - {type: point, position: [" + std::to_string(2 * i) + ", " +
                 std::to_string(2 * j) + ", 1.6], power_w: 20}\n";
-  const SolvedVolume open = solve_yaml(water + copies + R"(
+  for (const bool veil : {false, true}) {
+    const SolvedVolume periodic = solve_yaml(water + R"(
+domain: {size: [2, 2, 2], origin: [-1, -1, 0], lateral: periodic}
+lights: [{type: point, position: [0, 0, 1.6], power_w: 20}]
+solver: {grid: [6, 6, 6], directions: S8, sh_order: 3, veil_cells: 2}
+)",
+                                             1e-6, solver::Acceleration::automatic, veil);
+    const SolvedVolume open = solve_yaml(water + copies + R"(
 domain: {size: [10, 10, 2], origin: [-5, -5, 0]}
 solver: {grid: [30, 30, 6], directions: S8, sh_order: 3}
 )",
-                                       1e-6, solver::Acceleration::automatic, false);
-  const lightfield::LightField fp(periodic), fo(open);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.5, 0.3, 0.4), Eigen::Vector3d(-0.8, 0.9, 1.2),
-                                   Eigen::Vector3d(0.95, -0.95, 1.9)}) {
-    const auto a = fp.probe(p, {}, 8), b = fo.probe(p, {}, 8);
-    EXPECT_NEAR(a.direct_scalar[0] / b.direct_scalar[0], 1.0, 0.01)
-        << "direct at " << p.transpose();
-    EXPECT_NEAR(a.e_scalar[0] / b.e_scalar[0], 1.0, 0.02)
-        << "E_0 at " << p.transpose() << ": periodic " << a.e_scalar[0] << ", open with copies "
-        << b.e_scalar[0];
+                                         1e-6, solver::Acceleration::automatic, veil);
+    ASSERT_EQ(periodic.world_split, veil);
+    ASSERT_EQ(periodic.veil_cells, veil ? 2 : 0);
+    const lightfield::LightField fp(periodic), fo(open);
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.5, 0.3, 0.4), Eigen::Vector3d(-0.8, 0.9, 1.2),
+                                     Eigen::Vector3d(0.95, -0.95, 1.9)}) {
+      const auto a = fp.probe(p, {}, 8), b = fo.probe(p, {}, 8);
+      EXPECT_NEAR(a.direct_scalar[0] / b.direct_scalar[0], 1.0, 0.01)
+          << "direct at " << p.transpose();
+      EXPECT_NEAR(a.e_scalar[0] / b.e_scalar[0], 1.0, 0.02)
+          << (veil ? "veiled" : "in the solve") << ": E_0 at " << p.transpose() << ": periodic "
+          << a.e_scalar[0] << ", open with copies " << b.e_scalar[0];
+    }
   }
 }
 

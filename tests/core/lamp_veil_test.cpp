@@ -1,0 +1,124 @@
+// The veil with periodic sides: a lamp's copies near a point are integrated
+// along camera rays (SolvedVolume::veil_cells), the farther ones stay in the
+// solve, and the two parts add up to what an open domain holding the copies
+// as lamps gives.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "murk/core/lightfield/light_field.h"
+#include "murk/core/scene/scene_loader.h"
+#include "murk/core/solver/solver.h"
+
+using namespace murk;
+
+namespace {
+
+solver::SolvedVolume solve_text(const std::string& yaml) {
+  const scene::SceneDesc s = scene::load_scene_string(yaml);
+  solver::SolverSettings st = solver::resolve_settings(s);
+  st.threads = 2;
+  return solver::solve(s, st);
+}
+
+std::string water(double absorption) {
+  return "water: {absorption: " + std::to_string(absorption) +
+         ", scattering: 0.9, phase: {type: henyey_greenstein, g: 0.8}}\n"
+         "seabed: {albedo: 0.3}\nspectrum: {bands: [500]}\n";
+}
+
+// A 2 m periodic box with one lamp, and the open 10 m box with its 5 x 5 copies.
+solver::SolvedVolume periodic_box(int veil_cells, double absorption = 0.6) {
+  return solve_text(water(absorption) + R"(
+domain: {size: [2, 2, 2], origin: [-1, -1, 0], lateral: periodic}
+lights: [{type: point, position: [0.3, -0.2, 1.6], power_w: 20}]
+solver: {grid: [6, 6, 6], directions: S8, sh_order: 1, veil_cells: )" +
+                    std::to_string(veil_cells) + "}\n");
+}
+
+solver::SolvedVolume open_box_with_copies(double absorption) {
+  std::string lights = "lights:\n";
+  for (int i = -2; i <= 2; ++i)
+    for (int j = -2; j <= 2; ++j)
+      lights += "  - {type: point, position: [" + std::to_string(0.3 + 2 * i) + ", " +
+                std::to_string(-0.2 + 2 * j) + ", 1.6], power_w: 20}\n";
+  return solve_text(water(absorption) + lights + R"(
+domain: {size: [10, 10, 2], origin: [-5, -5, 0]}
+solver: {grid: [30, 30, 6], directions: S8, sh_order: 1}
+)");
+}
+
+Eigen::Vector3d dir(double x, double y, double z) { return Eigen::Vector3d(x, y, z).normalized(); }
+
+}  // namespace
+
+TEST(LampVeil, PeriodicCopiesAlongARayMatchTheOpenDomainsLamps) {
+  // Rays from near the box's corner that run into the neighbouring cells: the
+  // veil must switch to each cell's copies where the ray crosses a side. The
+  // open box holds the same 25 lamps; in this absorbing water (K' = 2.3 1/m)
+  // the copies that one has and the other lacks for some piece of a ray are
+  // at least 4 m away, below 1e-4 of the light, so the two veils differ by
+  // the quadrature's pieces only (the periodic ray is cut at the sides).
+  const solver::SolvedVolume periodic = periodic_box(2, 2.0), open = open_box_with_copies(2.0);
+  ASSERT_TRUE(periodic.world_split);
+  ASSERT_EQ(periodic.veil_cells, 2);
+  const lightfield::LightField fp(periodic), fo(open);
+  const Eigen::Vector3d camera(0.8, 0.7, 1.0);
+  for (const Eigen::Vector3d& d : {dir(1, 0.5, -0.3), dir(-0.4, 1, 0.2), dir(0.7, -0.9, -0.1),
+                                   dir(-1, -1, 0.05), dir(0.2, 0.1, -1)}) {
+    const double t = 2.5;
+    std::vector<float> a(std::size_t(fp.band_stride()), 0.0f), b(std::size_t(fo.band_stride()), 0.0f);
+    fp.add_lamp_veil(camera, d, t, a);
+    fo.add_lamp_veil(camera, d, t, b);
+    ASSERT_GT(b[0], 0.0f);
+    EXPECT_NEAR(a[0] / b[0], 1.0, 1e-3) << "along " << d.transpose() << ": periodic " << a[0]
+                                         << ", open with copies " << b[0];
+  }
+}
+
+TEST(LampVeil, TheVeiledAndTheSolvedCopiesAddUpWhateverTheSplit) {
+  // How many copies the veil takes changes which part of the first scattering
+  // the solve holds, not the light: at SH order 1 in HG 0.8 water the two
+  // parts are computed differently (exact phase function along the ray, the
+  // truncated one in the solve), so the frames may move by what the truncation
+  // loses, which is bounded here by the veil's share of the radiance; the
+  // probes' irradiances, which integrate both with the truncated phase
+  // function, must agree to the solves' discretisation.
+  const solver::SolvedVolume v0 = periodic_box(0), v1 = periodic_box(1), v2 = periodic_box(2);
+  const lightfield::LightField f0(v0), f1(v1), f2(v2);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.9, 0.9, 0.5), Eigen::Vector3d(-0.5, 0.6, 1.2)}) {
+    const auto a = f0.probe(p, {}, 8), b = f1.probe(p, {}, 8), c = f2.probe(p, {}, 8);
+    EXPECT_NEAR(a.e_scalar[0] / c.e_scalar[0], 1.0, 0.02) << "veil cells 0 against 2 at " << p.transpose();
+    EXPECT_NEAR(b.e_scalar[0] / c.e_scalar[0], 1.0, 0.02) << "veil cells 1 against 2 at " << p.transpose();
+    EXPECT_NEAR(a.e_up[0] / c.e_up[0], 1.0, 0.03) << "E_u, veil cells 0 against 2 at " << p.transpose();
+  }
+}
+
+TEST(LampVeil, ARayCrossingASideSeesTheNextCellsCopies) {
+  // In uniform water the veil is the same wherever a ray is moved by whole
+  // cells. So the veil of a ray that crosses the side at s is the veil of its
+  // first s metres plus, attenuated by those s metres, the veil of the rest
+  // started again from the wrapped crossing point.
+  for (const int cells : {0, 1}) {
+    const solver::SolvedVolume v = periodic_box(cells);
+    const lightfield::LightField f(v);
+    const Eigen::Vector3d p(0.6, 0.2, 1.0), d = dir(1, 0.3, -0.2);
+    const double s = (1.0 - p.x()) / d.x(), t = 3.0;  // crosses x = 1 at s, ends in the next cell
+    const int n = f.band_stride();
+    std::vector<float> whole(n, 0.0f), first(n, 0.0f), rest(n, 0.0f), trans(n, 0.0f);
+    f.add_lamp_veil(p, d, t, whole);
+    f.add_lamp_veil(p, d, s, first);
+    Eigen::Vector3d q = p + s * d;
+    q.x() -= 2.0;
+    f.add_lamp_veil(q, d, t - s, rest);
+    f.transmittance(p, d, s, trans);
+    const double expected = first[0] + trans[0] * rest[0];
+    ASSERT_GT(rest[0], 0.1f * whole[0]) << "the test needs the second cell's copies to matter";
+    EXPECT_NEAR(whole[0] / expected, 1.0, 1e-3)
+        << "veil cells " << cells << ": whole ray " << whole[0] << ", in two pieces " << expected;
+  }
+}
