@@ -64,7 +64,7 @@ constexpr int kStep = 20;          // the reference's lattice: every 20th pixel,
 
 bench::Reference make_reference(const bench::RandomScene& rs, const scene::SceneDesc& s, const Options& o) {
   bench::Reference ref;
-  const std::string cache = o.out_dir + "/cache/random_" + std::to_string(rs.seed) + "_" +
+  const std::string cache = o.out_dir + "/cache/random_v2_" + std::to_string(rs.seed) + "_" +
                             (o.reference_paths > 0 ? std::to_string(o.reference_paths) + "paths_"
                                                    : std::to_string(int(o.reference_seconds)) + "s_") +
                             std::to_string(o.probe_paths) + ".bin";

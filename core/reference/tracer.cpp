@@ -242,7 +242,7 @@ double Tracer::lamp_in_scattering(const BandWater& w, const Vec3& p, const Vec3&
   double total = 0.0;
   const double k = static_cast<double>(w.angles.size());
   for (const auto& lamp : lamps_)
-    each_image(rng, [&](const Vec3& off, double weight) {
+    each_image(rng, p, [&](const Vec3& off, double weight) {
       const Vec3 pos = lamp.pos + off;
       const double delta = (pos - p).dot(dir);  // the foot of the perpendicular from the lamp
       const double dist = std::max(1e-9, (pos - p - delta * dir).norm());

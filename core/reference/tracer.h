@@ -245,11 +245,14 @@ class Tracer {
   std::vector<Lamp> lamps_;
   std::vector<Vec3> lamp_images_;  // lateral offsets of periodic copies (just 0 when open)
   std::vector<double> image_cdf_;  // cumulative selection weights of the copies after the first
-  // Calls g(offset, weight) for the lamp itself and for one of its periodic
-  // copies drawn at random (weight 1 / its probability): unbiased, at the
-  // cost of two where the copies are hundreds.
+  // Calls g(offset, weight) for the copy of the lamp in the cell that holds
+  // `at` (the lamp itself inside the box) and for one other copy drawn at
+  // random by its distance from that one (weight 1 / its probability):
+  // unbiased, at the cost of two where the copies are hundreds. Centring the
+  // draw on `at`'s cell keeps the nearest copies likely for paths that have
+  // wandered cells away from the box.
   template <class G>
-  void each_image(Rng& rng, G&& g) const;
+  void each_image(Rng& rng, const Vec3& at, G&& g) const;
   const scene::SunDesc* sun_ = nullptr;
   scene::SunInWater sun_w_;
 };
@@ -287,13 +290,16 @@ void Tracer::each_lamp_beam(int band, const Vec3& y, Rng& rng, bool all_copies, 
     if (all_copies)
       for (const Vec3& off : lamp_images_) beam(off, 1.0);
     else
-      each_image(rng, beam);
+      each_image(rng, y, beam);
   }
 }
 
 template <class G>
-void Tracer::each_image(Rng& rng, G&& g) const {
-  g(Vec3::Zero(), 1.0);
+void Tracer::each_image(Rng& rng, const Vec3& at, G&& g) const {
+  Vec3 cell = Vec3::Zero();
+  if (!image_cdf_.empty())
+    for (int a = 0; a < 2; ++a) cell[a] = std::floor((at[a] - lo_[a]) / size_[a]) * size_[a];
+  g(cell, 1.0);
   if (image_cdf_.empty()) return;
   // One periodic copy, drawn in proportion to e^{-c r} / r^2 at its offset.
   const double u = rng.uniform() * image_cdf_.back();
@@ -302,7 +308,7 @@ void Tracer::each_image(Rng& rng, G&& g) const {
                static_cast<std::size_t>(std::upper_bound(image_cdf_.begin(), image_cdf_.end(), u) -
                                         image_cdf_.begin()));
   const double p = (image_cdf_[i] - (i ? image_cdf_[i - 1] : 0.0)) / image_cdf_.back();
-  g(lamp_images_[i + 1], 1.0 / p);
+  g(cell + lamp_images_[i + 1], 1.0 / p);
 }
 
 template <class F>
