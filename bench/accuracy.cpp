@@ -114,7 +114,7 @@ bench::Reference make_reference(const bench::RandomScene& rs, const scene::Scene
 struct Row {
   std::uint64_t seed = 0;
   std::string quality, summary, settings;
-  double solve_s = 0.0, reference_stderr = 0.0;
+  double solve_s = 0.0, render_s = 0.0, reference_stderr = 0.0;
   bench::Errors err;
   lightfield::ErrorEstimate estimate;  // the solve's own error estimate, over the domain
   lightfield::ErrorEstimate local;     // the same at the points the reference measures
@@ -144,7 +144,9 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
   const render::PeakBlur blur(v, render::pixels_per_radian(rays));
   const render::RenderOptions options = bench::murk_render_options(s.solver.quality, blur);
   bench::DomValues dom;
+  const auto t_render = Clock::now();
   dom.frame = render::render_bands(field, rs.view.pose, rays, rs.view.mount, options, nullptr);
+  r.render_s = since(t_render);
   for (const auto& p : ref.seabed_points) {
     const auto pr = field.probe(p, {}, 16);
     dom.seabed.insert(dom.seabed.end(), pr.e_down.begin(), pr.e_down.end());
@@ -258,8 +260,8 @@ int main(int argc, char** argv) {
     }
     for (const auto& q : o.qualities) {
       const Row r = measure(rs, q, ref, base, o);
-      std::fprintf(stderr, "  %-8s %-28s solve %7.2f s  frame %6.3f (raw %6.3f)  seabed %6.3f  probe %6.3f\n",
-                   q.c_str(), r.settings.c_str(), r.solve_s, r.err.frame, r.err.frame_raw, r.err.seabed, r.err.probe);
+      std::fprintf(stderr, "  %-8s %-28s solve %7.2f s  render %6.2f s  frame %6.3f (raw %6.3f)  seabed %6.3f  probe %6.3f\n",
+                   q.c_str(), r.settings.c_str(), r.solve_s, r.render_s, r.err.frame, r.err.frame_raw, r.err.seabed, r.err.probe);
       if (o.check_frame > 0 && (r.err.frame > o.check_frame || r.err.seabed > o.check_irradiance ||
                                 r.err.probe > o.check_irradiance)) {
         std::fprintf(stderr, "  FAIL: seed %llu at %s above the limits (frame %.3f, irradiance %.3f)\n",
@@ -270,11 +272,11 @@ int main(int argc, char** argv) {
     }
   }
   std::ofstream csv(o.out_dir + "/accuracy.csv");
-  csv << "seed,quality,settings,solve_s,frame_error,frame_error_raw,frame_bias,seabed_error,probe_error,probe_error_raw,"
+  csv << "seed,quality,settings,solve_s,render_s,frame_error,frame_error_raw,frame_bias,seabed_error,probe_error,probe_error_raw,"
          "reference_stderr,estimate_grid_seabed,estimate_grid_water,estimate_directions_seabed,estimate_directions_water,"
          "local_grid_seabed,local_grid_water,local_directions_seabed,local_directions_water,scene\n";
   for (const auto& r : rows)
-    csv << r.seed << ',' << r.quality << ',' << r.settings << ',' << r.solve_s << ',' << r.err.frame << ','
+    csv << r.seed << ',' << r.quality << ',' << r.settings << ',' << r.solve_s << ',' << r.render_s << ',' << r.err.frame << ','
         << r.err.frame_raw << ',' << r.err.frame_bias << ',' << r.err.seabed << ',' << r.err.probe << ','
         << r.err.probe_raw << ',' << r.reference_stderr << ',' << r.estimate.grid_seabed << ',' << r.estimate.grid_water << ','
         << r.estimate.directions_seabed << ',' << r.estimate.directions_water << ',' << r.local.grid_seabed << ','
