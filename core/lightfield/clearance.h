@@ -30,6 +30,15 @@ struct Clearance {
 
   explicit Clearance(const scene::SceneDesc& sc);
 
+  // A lower bound of the horizontal distance from q to every object (0 outside
+  // the domain's lattice).
+  double horizontal(const Vec3& q) const {
+    if (distance.empty()) return std::numeric_limits<double>::infinity();
+    const double fx = (q.x() - origin.x()) * per_cell, fy = (q.y() - origin.y()) * per_cell;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < nx && fy < ny)) return 0.0;
+    return std::max(0.0, double(distance[std::size_t(fy) * nx + std::size_t(fx)]));
+  }
+
   // True when the ray from q along u (unit) cannot touch an object before it
   // rises above them all.
   bool clear(const Vec3& q, const Vec3& u) const {

@@ -16,9 +16,46 @@ namespace murk::lightfield {
 namespace detail {
 namespace {
 
-// Radiance leaving a Lambertian surface point q with normal n.
+// Occlusion by the objects of a seabed point's diffuse light (a cable's
+// contact shadow): the cosine-weighted share of q's sky that no object blocks,
+// the diffuse radiance taken as isotropic. The solve's seabed irradiance is a
+// column's mean, and objects are thinner than a voxel, so it has none of it.
+// An object at horizontal distance D at least, its top H above q, can block
+// only directions below elevation atan(H / D), which hold the share
+// H^2 / (H^2 + D^2) of the cosine-weighted hemisphere: only those are traced,
+// on a Hammersley set turned by a hash of q (no pattern across pixels, the
+// same every frame), each up to where it rises above the objects' top.
+constexpr double kMinOcclusion = 0.01;  // below this bound a point is taken as open
+constexpr int kOcclusionRays = 16;
+
+float open_sky(const LightField::Shared& s, const Vec3& q) {
+  const double h = s.clearance.top - q.z();
+  if (!(h > 0.0)) return 1.0f;
+  const double d = s.clearance.horizontal(q);
+  const double band = h * h / (h * h + d * d);  // cos^2 of the band's top zenith angle
+  if (band < kMinOcclusion) return 1.0f;
+  const double turn = std::abs(std::sin(q.x() * 12.9898 + q.y() * 78.233) * 43758.5453);
+  const double spin = turn - std::floor(turn);
+  int blocked = 0;
+  for (int i = 0; i < kOcclusionRays; ++i) {
+    // sin^2 of the zenith angle is uniform under cosine weighting; the azimuth
+    // is i's base-2 radical inverse.
+    const double s2 = 1.0 - band + band * (i + 0.5) / kOcclusionRays;
+    const double sin_t = std::sqrt(s2), cos_t = std::sqrt(std::max(0.0, 1.0 - s2));
+    double inverse = 0.0, bit = 0.5;
+    for (unsigned k = static_cast<unsigned>(i); k; k >>= 1, bit *= 0.5)
+      if (k & 1u) inverse += bit;
+    const double phi = 2.0 * kPi * (inverse + spin);
+    const Vec3 u(sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t);
+    if (s.objects.intersect(q, u, 1e-6, h / std::max(cos_t, 1e-3))) ++blocked;
+  }
+  return static_cast<float>(1.0 - band * blocked / kOcclusionRays);
+}
+
+// Radiance leaving a Lambertian surface point q with normal n; `open` the
+// share of its diffuse light the objects leave it.
 void lambertian(const LightField::Shared& s, const LightField::Pose& pose, const Vec3& q,
-                const Vec3& n, const float* albedo, float* out) {
+                const Vec3& n, const float* albedo, float* out, float open = 1.0f) {
   float e[kMaxStride], diffuse[kMaxStride];
   const int st = s.stride;
   for (int k = 0; k < st; ++k) e[k] = diffuse[k] = 0.0f;
@@ -29,7 +66,7 @@ void lambertian(const LightField::Shared& s, const LightField::Pose& pose, const
   // Diffuse light from the solved seabed irradiance under q; a surface tilted
   // away from the zenith sees its share (1 + n_z) / 2 of it.
   column_lookup(s, pose.seabed, q, diffuse);
-  const auto sky = static_cast<float>(0.5 * (1.0 + n.z()));
+  const auto sky = static_cast<float>(0.5 * (1.0 + n.z())) * open;
   for (int k = 0; k < st; ++k)
     out[k] = albedo[k] * static_cast<float>(1.0 / kPi) * (e[k] + sky * diffuse[k]);
 }
@@ -86,7 +123,7 @@ void LightField::end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, 
         normal = Vec3(-hx, -hy, 1.0).normalized();
         q.z() += std::max(0.0, height);
       }
-      lambertian(s, *pose_, q, normal, s.seabed_albedo.data(), out.data());
+      lambertian(s, *pose_, q, normal, s.seabed_albedo.data(), out.data(), detail::open_sky(s, q));
       return;
     }
     case RayEnd::top: {

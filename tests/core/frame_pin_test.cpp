@@ -93,9 +93,9 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "885531fd07a22ace"},   {"paper_clear_ocean", "43f371633e5fe9c3"},
-      {"paper_coastal", "e0f39716651e71ea"}, {"shallow_sun", "20421dcde834fb1d"},
-      {"turbid_plume", "6f983ff2bf813e16"},
+      {"auv_survey", "fd03dafc17e0bd9b"},   {"paper_clear_ocean", "2ea49920bc21a6fe"},
+      {"paper_coastal", "052db5cd88da510b"}, {"shallow_sun", "20421dcde834fb1d"},
+      {"turbid_plume", "4a20bdb1f5046834"},
   };
   for (const auto& [name, want] : pinned)
     EXPECT_EQ(frame_hash(name), want) << name << ": the frame's bytes changed; if that is meant, re-pin and say why";
