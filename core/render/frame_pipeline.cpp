@@ -16,6 +16,12 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 // fraction do not take that point's in-scattered light.
 constexpr double kDepthTolerance = 0.1;
 
+// A lattice cell whose corners' in-scattered light (summed over the bands)
+// differs by more than this factor is not interpolated: a lamp's glow in view
+// grows as 1 / angle toward the lamp, which no bilinear step follows (a point
+// lamp 0.8 m above the seabed was 75 % off on the pixels beside it).
+constexpr float kLightSpread = 1.25f;
+
 // Neighbours whose rays differ in length by more than this see seabed
 // points too far apart for their lighting to be interpolated (grazing views).
 constexpr float kSurfaceAgree = 0.02f;
@@ -55,6 +61,7 @@ BandFramePipeline::BandFramePipeline(const lightfield::LightField& field, const 
       node_light_(nodes_ * st_),
       node_rate_(nodes_ * st_),
       node_length_(nodes_),
+      node_sum_(nodes_),
       light_columns_(ax_, w_),
       blur_(options.peak_blur),
       // Written whole by shade_pixels, so not zeroed first.
@@ -106,6 +113,9 @@ void BandFramePipeline::light_lattice() {
       const std::size_t px = std::size_t(ay_.pixel(j)) * w_ + ax_.pixel(i);
       node_length_[node] = length_[px];
       in_scattered(px, node_light_.data() + node * st_, node_rate_.data() + node * st_, spent_[std::size_t(worker)]);
+      float sum = 0.0f;
+      for (int k = 0; k < st_; ++k) sum += node_light_[node * st_ + k];
+      node_sum_[node] = sum;
     }
   });
 }
@@ -124,11 +134,13 @@ void BandFramePipeline::light_at(int x, int y, float* light, RenderTimes& t) con
                                  std::size_t(j1) * ax_.n + i1};
   const float weight[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
   const float len = length_[px];
-  float total = 0.0f, usable = 0.0f;
+  float total = 0.0f, usable = 0.0f, lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
   for (int k = 0; k < st_; ++k) light[k] = 0.0f;
   for (int c = 0; c < 4; ++c) {
     if (weight[c] <= 0.0f) continue;
     total += weight[c];
+    lo = std::min(lo, node_sum_[corner[c]]);
+    hi = std::max(hi, node_sum_[corner[c]]);
     const float dl = len - node_length_[corner[c]];
     if (std::abs(dl) > static_cast<float>(kDepthTolerance) * std::max(len, node_length_[corner[c]])) continue;
     usable += weight[c];
@@ -139,7 +151,7 @@ void BandFramePipeline::light_at(int x, int y, float* light, RenderTimes& t) con
     const float wc = weight[c];
     for (int k = 0; k < st_; ++k) l[k] += wc * (a[k] + dl * r[k]);
   }
-  if (usable >= 0.25f * total) {
+  if (usable >= 0.25f * total && !(hi > kLightSpread * lo)) {
     const float norm = 1.0f / usable;
     for (int k = 0; k < st_; ++k) light[k] *= norm;
   } else {

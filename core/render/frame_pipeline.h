@@ -111,6 +111,7 @@ class BandFramePipeline {
   const LatticeAxis ax_, ay_;
   const std::size_t nodes_;
   std::vector<float> node_light_, node_rate_, node_length_;
+  std::vector<float> node_sum_;  // node_light_ summed over the bands (where the lattice is smooth)
   const ColumnCells light_columns_;
 
   const PeakBlur* blur_;
