@@ -16,6 +16,7 @@ import grpc
 import numpy as np
 
 import murk_client
+import murk_client.requests
 from murk_client import Client
 from murk_client.evaluation import SequenceScore, score_frame, undistort_points
 from murk_client.truth import BURIED, EXPOSED, PARTLY_COVERED
@@ -86,6 +87,16 @@ class Volumes(unittest.TestCase):
             self.assertIsInstance(updates[-1], murk_client.Volume)
             self.assertEqual(updates[-1].state, "solved")
             self.assertIn(volume.name, [v.name for v in c.list_volumes()])
+
+    def test_every_solver_keyword_reaches_the_request(self):
+        s = murk_client.requests.solver_options(
+            {"quality": "high", "sh_order": 3, "tolerance": 1e-5, "max_orders": 50, "delta_m": False,
+             "voxel_optical_depth": 0.2, "veil_cells": 1})
+        self.assertEqual((s.sh_order, s.max_orders, s.delta_m, s.veil_cells), (3, 50, False, 1))
+        self.assertAlmostEqual(s.tolerance, 1e-5)
+        self.assertAlmostEqual(s.voxel_optical_depth, 0.2)
+        self.assertEqual(set(murk_client.requests.SOLVER_KEYS) - {"level_symmetric", "product", "grid", "quality"},
+                         {"sh_order", "tolerance", "max_orders", "delta_m", "voxel_optical_depth", "veil_cells"})
 
     def test_solver_overrides_make_another_volume(self):
         with Client(server.address) as c:

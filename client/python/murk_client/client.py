@@ -210,7 +210,7 @@ class Client:
         """Starts solving a scene in the background and returns its Volume at once (`reused` when
         the same content exists). scene: YAML text, a file path, a dict or a murk.v1.Scene.
         Keyword arguments override the scene's solver section: quality, grid, level_symmetric,
-        product, sh_order, tolerance, max_orders, delta_m."""
+        product, sh_order, tolerance, max_orders, delta_m, voxel_optical_depth, veil_cells."""
         request = requests.create_volume_request(scene, solver)
         return decode_volume(self._unary("CreateVolume", self._volumes.CreateVolume, request, timeout))
 

@@ -24,7 +24,8 @@ ENCODINGS = {
 }
 
 _QUALITY = {"fast": scene_pb2.QUALITY_FAST, "default": scene_pb2.QUALITY_DEFAULT, "high": scene_pb2.QUALITY_HIGH}
-SOLVER_KEYS = ("quality", "grid", "level_symmetric", "product", "sh_order", "tolerance", "max_orders", "delta_m")
+SOLVER_KEYS = ("quality", "grid", "level_symmetric", "product", "sh_order", "tolerance", "max_orders", "delta_m",
+               "voxel_optical_depth", "veil_cells")
 
 
 def source_text(source: Source, what: str):
@@ -48,7 +49,7 @@ def source_text(source: Source, what: str):
 def solver_options(overrides: Dict[str, Any]):
     """murk.v1.SolverOptions from create_volume's keyword arguments (docs/scene-format.md, solver):
     quality="fast", grid=8 or (16, 16, 8), level_symmetric=8 or product=(polar, azimuthal),
-    sh_order, tolerance, max_orders, delta_m. None when there are none."""
+    sh_order, tolerance, max_orders, delta_m, voxel_optical_depth, veil_cells. None when there are none."""
     unknown = sorted(set(overrides) - set(SOLVER_KEYS))
     if unknown:
         raise TypeError(f"unknown solver override(s) {', '.join(unknown)}; known: {', '.join(SOLVER_KEYS)}")
@@ -71,7 +72,8 @@ def solver_options(overrides: Dict[str, Any]):
     if "product" in given:
         polar, azimuthal = given["product"]
         s.product.polar, s.product.azimuthal = int(polar), int(azimuthal)
-    for key, kind in (("sh_order", int), ("tolerance", float), ("max_orders", int), ("delta_m", bool)):
+    for key, kind in (("sh_order", int), ("tolerance", float), ("max_orders", int), ("delta_m", bool),
+                      ("voxel_optical_depth", float), ("veil_cells", int)):
         if key in given:
             setattr(s, key, kind(given[key]))
     return s
