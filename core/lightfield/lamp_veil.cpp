@@ -72,6 +72,17 @@ struct CellSpan {
 // less than e^-20 of its light, so the ray is not split into cells past it.
 constexpr double kVeilRayDepth = 20.0;
 
+// The lateral cell that holds x: boxes from the domain's own along each
+// periodic side (0 along open ones).
+Eigen::Vector2i lateral_cell(const LightField::Shared& sh, const Vec3& x) {
+  Eigen::Vector2i cell = Eigen::Vector2i::Zero();
+  const Vec3 lo = sh.grid.origin, ext = sh.grid.extent();
+  for (int a = 0; a < 2; ++a)
+    if (a == 0 ? sh.bounds.periodic_x : sh.bounds.periodic_y)
+      cell[a] = static_cast<int>(std::floor((x[a] - lo[a]) / ext[a]));
+  return cell;
+}
+
 // Splits [0, t] of p + s d (p in the box) where it crosses the periodic sides.
 void cell_spans(const LightField::Shared& sh, const Vec3& p, const Vec3& d, double t,
                 std::vector<CellSpan>& out) {
@@ -92,14 +103,9 @@ void cell_spans(const LightField::Shared& sh, const Vec3& p, const Vec3& d, doub
   }
   std::sort(cuts.begin(), cuts.end());
   cuts.push_back(t);
-  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
-    if (!(cuts[c + 1] > cuts[c])) continue;
-    const Vec3 mid = p + 0.5 * (cuts[c] + cuts[c + 1]) * d;
-    Eigen::Vector2i cell = Eigen::Vector2i::Zero();
-    for (int a = 0; a < 2; ++a)
-      if (periodic[a]) cell[a] = static_cast<int>(std::floor((mid[a] - lo[a]) / ext[a]));
-    out.push_back({cuts[c], cuts[c + 1], cell});
-  }
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c)
+    if (cuts[c + 1] > cuts[c])
+      out.push_back({cuts[c], cuts[c + 1], lateral_cell(sh, p + 0.5 * (cuts[c] + cuts[c + 1]) * d)});
 }
 
 // The veiled lamps' single scattering along p + s d, 0 <= s <= t:
@@ -355,13 +361,8 @@ void LightField::veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from
   Vec3 q = stop.point;
   q.z() = std::min(q.z(), s.grid.origin.z() + s.grid.extent().z() - 1e-9 * s.grid.voxel.z());
   // The mirrored ray starts again in the box: the copy is named from its cell.
-  Eigen::Vector2i cell = Eigen::Vector2i::Zero();
-  const Vec3 end = p + stop.t * from, lo = s.grid.origin, ext = s.grid.extent();
-  for (int a = 0; a < 2; ++a)
-    if (a == 0 ? s.bounds.periodic_x : s.bounds.periodic_y)
-      cell[a] = static_cast<int>(std::floor((end[a] - lo[a]) / ext[a]));
   float up[kMaxStride] = {}, t[kMaxStride];
-  veil_into(q, mirror, lamp, copy - cell, depth + 1, up);
+  veil_into(q, mirror, lamp, copy - detail::lateral_cell(s, p + stop.t * from), depth + 1, up);
   transmit(s, p, from, stop.t, t);
   for (int k = 0; k < s.stride; ++k) out[k] += r * t[k] * up[k];
 }

@@ -443,9 +443,9 @@ void decide_splits(const Context& ctx, const scene::SceneDesc& scene, SolvedVolu
 void load_light_sets(Context& ctx, const scene::SceneDesc& scene, const SolvedVolume& vol, SolveReport& report) {
   const auto t_phase = Clock::now();
   const scene::ObjectSet objects(scene);
-  const bool periodic = ctx.bounds.periodic_x || ctx.bounds.periodic_y;
+  // load_direct splits the lamps' collisions only with periodic sides.
   const bool veiled_lamps = vol.world_split || vol.vehicle_split;
-  const LoadOptions load_options{ctx.settings.rays_per_patch, periodic && veiled_lamps ? vol.veil_cells : -1};
+  const LoadOptions load_options{ctx.settings.rays_per_patch, veiled_lamps ? vol.veil_cells : -1};
   auto make_set = [&](const scene::SceneDesc& sc, bool vehicle, bool sky) {
     LightSet set{load_direct(sc, ctx.grid, ctx.bounds, ctx.media, objects, load_options), vehicle, sky, {}};
     // One entry per direct load: lamps and suns have one, the sky none.
