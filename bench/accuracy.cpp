@@ -7,7 +7,9 @@
 //            [--reference-seconds S | --reference-paths N] [--probe-paths N] [--out DIR]
 //            [--check FRAME,IRRADIANCE] [--print]
 // --print: the seeds' scene texts (to reproduce one with murk solve / reference).
-// MURK_ACCURACY_PIXELS=1 prints each lattice pixel's DOM / reference ratio (where a frame errs).
+// MURK_ACCURACY_PIXELS=1 prints each lattice pixel's DOM / reference ratio (where a frame errs);
+// MURK_ACCURACY_WINDOW=x0,y0,x1,y1,step takes the reference at that window's pixels instead (not
+// cached), and prints each one's values: a profile across a lamp's glow, say.
 // --solver: overrides beside each preset (refinement studies). References are
 // cached in DIR/cache: they depend only on the scene.
 // --check: exit 1 when a scene's frame or irradiance error is above the given
@@ -68,7 +70,7 @@ bench::Reference make_reference(const bench::RandomScene& rs, const scene::Scene
                             (o.reference_paths > 0 ? std::to_string(o.reference_paths) + "paths_"
                                                    : std::to_string(int(o.reference_seconds)) + "s_") +
                             std::to_string(o.probe_paths) + ".bin";
-  if (bench::load_cache(cache, ref)) {
+  if (!std::getenv("MURK_ACCURACY_WINDOW") && bench::load_cache(cache, ref)) {
     ref.seabed_points.clear();
     ref.probe_points.clear();
   }
@@ -84,6 +86,15 @@ bench::Reference make_reference(const bench::RandomScene& rs, const scene::Scene
   reference::FrameOptions fo;
   fo.bands = {kReferenceBand};
   fo.pixels = bench::reference_pixels(rs.view, objects, 0, kStep, ref.lattice_pixels);
+  if (const char* w = std::getenv("MURK_ACCURACY_WINDOW")) {  // x0,y0,x1,y1,step: diagnostics, not cached
+    int x0, y0, x1, y1, st;
+    if (std::sscanf(w, "%d,%d,%d,%d,%d", &x0, &y0, &x1, &y1, &st) == 5) {
+      fo.pixels.clear();
+      for (int y = y0; y <= y1; y += st)
+        for (int x = x0; x <= x1; x += st) fo.pixels.push_back({x, y});
+      ref.lattice_pixels = int(fo.pixels.size());
+    }
+  }
   fo.seed = 1;
   if (o.reference_paths > 0) {
     fo.paths_per_pixel = o.reference_paths;
@@ -107,7 +118,7 @@ bench::Reference make_reference(const bench::RandomScene& rs, const scene::Scene
     }
   }
   ref.probe_seconds = since(t0);
-  bench::save_cache(cache, ref);
+  if (!std::getenv("MURK_ACCURACY_WINDOW")) bench::save_cache(cache, ref);
   return ref;
 }
 
@@ -165,6 +176,9 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
                                               std::size_t(dom.frame.bands) + kReferenceBand];
       const double rv = ref.frame.radiance[std::size_t(i)];
       std::fprintf(stderr, "%s%5.2f%s", i % 16 ? " " : "    ", rv > 0 ? d / rv : 0.0, i % 16 == 15 ? "\n" : "");
+      if (std::getenv("MURK_ACCURACY_WINDOW"))
+        std::fprintf(stderr, "  px %d,%d dom %.4g ref %.4g se %.3g\n", x, y, d, rv,
+                     double(ref.frame.stderr_[std::size_t(i)]) / std::max(rv, 1e-30));
     }
   }
   r.reference_stderr = ref.frame.relative_stderr();

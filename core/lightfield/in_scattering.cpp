@@ -69,10 +69,11 @@ void march_sources(const LightField::Shared& sh, const float* src, const float* 
   float* const g_end = into.g_end;
   TauTrack* const track = into.track;
   const int s = sh.stride, nc = sh.ncoef;
-  float g[kMaxStride], tau[kMaxStride];
+  float g[kMaxStride], tau[kMaxStride], peak[kMaxStride];
   for (int k = 0; k < s; ++k) {
     g[k] = 0.0f;
     tau[k] = 0.0f;
+    peak[k] = 0.0f;
   }
   solver::march(sh.grid, sh.bounds.periodic_x, sh.bounds.periodic_y, p, d, t,
                 [&](std::size_t v, double len) {
@@ -98,12 +99,17 @@ void march_sources(const LightField::Shared& sh, const float* src, const float* 
                     trans[k] *= e;
                     if constexpr (Track) tau[k] += x;
                   }
+                  if constexpr (Track) {
+                    const float* c = sh.c_at(v);
+                    for (int k = 0; k < s; ++k) peak[k] += (c[k] - kt[k]) * l;
+                  }
                   bool alive = false;
                   for (int k = 0; k < s && !alive; ++k) alive = trans[k] > 1e-22f;
                   if constexpr (Track) {
                     const double t_end = track->t.empty() ? len : track->t.back() + len;
                     track->t.push_back(t_end);
                     track->tau.insert(track->tau.end(), tau, tau + s);
+                    track->peak.insert(track->peak.end(), peak, peak + s);
                   }
                   return alive;
                 });

@@ -121,7 +121,7 @@ void cell_spans(const LightField::Shared& sh, const Vec3& p, const Vec3& d, doub
 struct VeilIntegrator {
   const LightField::Shared& sh;
   const LightField::Pose& pose;
-  const float* phase;  // sh.phase (what a camera sees) or sh.phase_truncated (irradiances)
+  const float* phase;  // the table of query.phase
   VeilQuery query;
 
   Vec3 offset_of(const Eigen::Vector2i& cell) const {
@@ -133,9 +133,17 @@ struct VeilIntegrator {
     return query.skip_within < 0 || copy.cwiseAbs().maxCoeff() > query.skip_within;
   }
 
+  // With VeilPhase::no_peak, the frame's point for this lamp copy, if it
+  // draws one (else the copy scatters with the exact phase functions).
+  const LightField::LampImage* drawn_for(std::size_t li, const Eigen::Vector2i& copy) const {
+    if (query.phase != VeilPhase::no_peak) return nullptr;
+    for (const auto& image : query.drawn)
+      if (std::size_t(image.lamp) == li && image.copy == copy) return &image;
+    return nullptr;
+  }
+
   template <bool Uniform>
-  void add(const Vec3& p, const Vec3& d, double t_end, const TauTrack* track, float* out,
-           float* rate) const {
+  void add(const Vec3& p, const Vec3& d, double t_end, const TauTrack* track, InScattered into) const {
     thread_local std::vector<CellSpan> spans;
     const double t_veil = Uniform && sh.kt_min > 0.0 ? std::min(t_end, kVeilRayDepth / sh.kt_min) : t_end;
     cell_spans(sh, p, d, t_veil, spans);
@@ -146,9 +154,9 @@ struct VeilIntegrator {
         for (const Eigen::Vector2i& off : sh.veil_offsets) {
           const Eigen::Vector2i copy = span.cell + off;
           if (!wanted(copy)) continue;
-          const Piece piece{li, lamp, lamp.pos + offset_of(copy), offset_of(span.cell)};
-          along<Uniform>(piece, p, d, span.ta, span.tb, track, out);
-          if (rate && span.tb == t_end) at_end<Uniform>(piece, p, d, t_end, track, rate);
+          const Piece piece{li, lamp, lamp.pos + offset_of(copy), offset_of(span.cell), drawn_for(li, copy)};
+          along<Uniform>(piece, p, d, span.ta, span.tb, track, into);
+          if (into.rate && span.tb == t_end) at_end<Uniform>(piece, p, d, t_end, track, into.rate);
         }
     }
   }
@@ -159,11 +167,12 @@ struct VeilIntegrator {
     std::size_t li;
     const Lamp& lamp;
     Vec3 pos, shift;
+    const LightField::LampImage* drawn;  // the frame's point for it, or null
   };
 
   template <bool Uniform>
   void along(const Piece& c, const Vec3& p, const Vec3& d, double t_begin, double t_end,
-             const TauTrack* track, float* out) const {
+             const TauTrack* track, InScattered into) const {
     const auto& gl = gauss_nodes();
     thread_local std::vector<double> cuts, pieces;
     const Lamp& lamp = c.lamp;
@@ -213,7 +222,8 @@ struct VeilIntegrator {
         if (f <= 0.0) continue;
         // ds / r^2 = dphi / h.
         const double w = gl[2 * i + 1] * half / h * f;
-        point<Uniform>(c, {p + ts * d, ts, r, -sn, static_cast<float>(w)}, track, cursor, out);
+        point<Uniform>(c, {p + ts * d, ts, r, -sn, static_cast<float>(w)}, track, cursor, into.out,
+                       into.peak);
       }
     }
   }
@@ -229,13 +239,27 @@ struct VeilIntegrator {
     const double t0 = -(p - c.pos).dot(d);
     std::size_t end_cursor = 0;
     point<Uniform>(c, {x, t_end, r, -(t_end - t0) / r, static_cast<float>(f / (r * r))}, track, end_cursor,
-                   rate);
+                   rate, nullptr);
   }
 
-  // Adds w I b p(mu) T'(camera) T'(lamp) at one point of the ray.
+  // p of water kind `kind` at entry i0 + fu, band k: the query's table, or
+  // for a lamp the frame draws as a point, the exact one less the point's
+  // share of the peak (LightField::LampImage::weight).
+  float entry(const Piece& c, std::size_t kind, int i0, float fu, int k) const {
+    const std::size_t s = std::size_t(sh.stride), at = (kind * kPhaseEntries + std::size_t(i0)) * s + std::size_t(k);
+    const float* p0 = (c.drawn ? sh.phase.data() : phase) + at;
+    const float p = p0[0] + fu * (p0[s] - p0[0]);
+    if (!c.drawn) return p;
+    const float* q0 = sh.phase_no_peak.data() + at;
+    return p + c.drawn->weight[std::size_t(k)] * (q0[0] + fu * (q0[s] - q0[0]) - p);
+  }
+
+  // Adds w I b p(mu) T'(camera) T'(lamp) at one point of the ray to out and,
+  // if peak is not null, the share of it that scattered in the forward peak on
+  // the way to the camera, 1 - e^{-(c - K') s}, to peak.
   template <bool Uniform>
   void point(const Piece& c, const VeilSample& at, const TauTrack* track, std::size_t& cursor,
-             float* out) const {
+             float* out, float* peak) const {
     const double ts = at.ts, r = at.r, mu = at.mu;
     const float w = at.w;
     const int s = sh.stride;
@@ -245,33 +269,30 @@ struct VeilIntegrator {
     const auto fu = static_cast<float>(u - i0);
     const float* intensity = c.lamp.intensity.data();
     if constexpr (Uniform) {
-      const float* p0 = phase + std::size_t(i0) * s;
-      const float* p1 = p0 + s;
       float t[kMaxStride];
       attenuate(sh, ts + r, t);
       for (int k = 0; k < s; ++k) {
-        const float ph = p0[k] + fu * (p1[k] - p0[k]);
-        out[k] += w * intensity[k] * sh.sigma_s[k] * ph * t[k];
+        const float v = w * intensity[k] * sh.sigma_s[k] * entry(c, 0, i0, fu, k) * t[k];
+        out[k] += v;
+        if (peak) peak[k] += v * (1.0f - fast_exp(-(sh.c[k] - sh.kt[k]) * static_cast<float>(ts)));
       }
     } else {
       const Vec3 x = at.x - c.shift;  // in the box
       const auto cell = sh.grid.locate(x);
       const std::size_t v = sh.grid.index(cell[0], cell[1], cell[2]);
-      const float* p0 = phase + (std::size_t(sh.voxel_kind[v]) * kPhaseEntries + i0) * s;
-      const float* p1 = p0 + s;
       const float* b = sh.sigma_s.data() + v * s;
-      float tau_cam[kMaxStride], tau_lamp[kMaxStride];
-      track->at(ts, cursor, tau_cam);
+      float tau_cam[kMaxStride], tau_lamp[kMaxStride], tau_peak[kMaxStride];
+      track->at(ts, cursor, tau_cam, peak ? tau_peak : nullptr);
       pose.lamp_tau[c.li]->lookup(x, tau_lamp);
       for (int k = 0; k < s; ++k) {
-        float ph = p0[k] + fu * (p1[k] - p0[k]);
+        float ph = entry(c, sh.voxel_kind[v], i0, fu, k);
         if (sh.mineral_kind >= 0) {
-          const float* m0 = phase + (std::size_t(sh.mineral_kind) * kPhaseEntries + i0) * s;
-          const float pm = m0[k] + fu * (m0[k + s] - m0[k]);
           const float share = sh.mineral[v * s + k];
-          ph = (1.0f - share) * ph + share * pm;
+          ph = (1.0f - share) * ph + share * entry(c, std::size_t(sh.mineral_kind), i0, fu, k);
         }
-        out[k] += w * intensity[k] * b[k] * ph * fast_exp(-(tau_cam[k] + tau_lamp[k]));
+        const float value = w * intensity[k] * b[k] * ph * fast_exp(-(tau_cam[k] + tau_lamp[k]));
+        out[k] += value;
+        if (peak) peak[k] += value * (1.0f - fast_exp(-tau_peak[k]));
       }
     }
   }
@@ -318,12 +339,12 @@ void add_veil(const LightField::Shared& sh, const LightField::Pose& pose, const 
               const TauTrack& track, InScattered into, VeilQuery query) {
   if (!query.lamp) add_sun_veil(sh, pose, ray, into, query.phase);
   if (pose.veil_lamps.empty()) return;
-  const VeilIntegrator veil{
-      sh, pose, query.phase == VeilPhase::truncated ? sh.phase_truncated.data() : sh.phase.data(), query};
+  const float* table = query.phase == VeilPhase::truncated ? sh.phase_truncated.data() : sh.phase.data();
+  const VeilIntegrator veil{sh, pose, table, query};
   if (sh.uniform)
-    veil.add<true>(ray.p, ray.d, ray.t, nullptr, into.out, into.rate);
+    veil.add<true>(ray.p, ray.d, ray.t, nullptr, into);
   else
-    veil.add<false>(ray.p, ray.d, ray.t, &track, into.out, into.rate);
+    veil.add<false>(ray.p, ray.d, ray.t, &track, into);
 }
 
 }  // namespace detail
@@ -338,11 +359,41 @@ using detail::Vec3;
 using detail::VeilPhase;
 
 void LightField::add_lamp_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
-                               std::span<float> out, std::span<float> rate) const {
+                               std::span<float> out, std::span<float> rate, std::span<float> peak,
+                               std::span<const LampImage> drawn) const {
   if (pose_->veil_lamps.empty() && !shared_->sun_split) return;
   track_ray(*shared_, p, d, t, ray_track);
+  detail::VeilQuery query;
+  if (!peak.empty() && !drawn.empty()) {
+    query.phase = VeilPhase::no_peak;
+    query.drawn = drawn;
+  }
   add_veil(*shared_, *pose_, {p, d, t}, ray_track,
-           {out.data(), rate.empty() ? nullptr : rate.data()});
+           {out.data(), rate.empty() ? nullptr : rate.data(), peak.empty() ? nullptr : peak.data()}, query);
+}
+
+void LightField::lamp_images(const Eigen::Vector3d& p, std::vector<LampImage>& out) const {
+  out.clear();
+  const Shared& s = *shared_;
+  const Vec3 ext = s.grid.extent();
+  const Eigen::Vector2i own = detail::lateral_cell(s, p);
+  for (std::size_t li = 0; li < pose_->veil_lamps.size(); ++li) {
+    const detail::Lamp& lamp = pose_->lamps[std::size_t(pose_->veil_lamps[li])];
+    for (const Eigen::Vector2i& off : s.veil_offsets) {
+      const Eigen::Vector2i copy = own + off;
+      LampImage image;
+      image.lamp = static_cast<int>(li);
+      image.copy = copy;
+      image.position = lamp.pos + Vec3(copy.x() * ext.x(), copy.y() * ext.y(), 0.0);
+      const Vec3 to = p - image.position;
+      const double r = to.norm();
+      const double f = r > 0.0 ? lamp.falloff(to.dot(lamp.axis) / r) : 0.0;
+      if (f <= 0.0) continue;
+      image.intensity.resize(std::size_t(s.stride));
+      for (int k = 0; k < s.stride; ++k) image.intensity[std::size_t(k)] = static_cast<float>(f) * lamp.intensity[std::size_t(k)];
+      out.push_back(std::move(image));
+    }
+  }
 }
 
 void LightField::veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int lamp,
@@ -351,7 +402,7 @@ void LightField::veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from
   const RayStop stop = trace(p, from);
   TauTrack& track = ray_track;
   track_ray(s, p, from, stop.t, track);
-  add_veil(s, *pose_, {p, from, stop.t}, track, {out, nullptr}, {VeilPhase::truncated, lamp, copy});
+  add_veil(s, *pose_, {p, from, stop.t}, track, {out, nullptr}, {VeilPhase::truncated, lamp, copy, -1, {}});
   // What the water surface reflects down along -from came up along its mirror.
   if (stop.end != RayEnd::top || !s.bounds.water_surface || depth >= 3) return;
   const auto r =

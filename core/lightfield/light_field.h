@@ -96,6 +96,7 @@ class LightField {
   // empty, receives exp(-integral of c ds) (c = a + b: no peak cut out).
   void transmittance(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
                      std::span<float> out, std::span<float> unscaled = {}) const;
+
   // Light scattered toward p into the ray p + s d, 0 <= s <= t, attenuated on
   // the way to p (W m^-2 sr^-1). `rate`, if not empty, receives its derivative
   // with respect to t at t (what a slightly longer ray would add per metre).
@@ -116,10 +117,35 @@ class LightField {
   // the stored sources (the lights that stay put and the vehicle lamps'
   // higher orders), and the veiled lamps' first scattering for this pose (the
   // vehicle lamps in a split volume, the world lamps with world_split).
+  // add_lamp_veil's `peak`, if not empty, receives the share of the lamps'
+  // veil that scattered in the forward peak on its way to p (attenuated with
+  // K', not c: it arrives, but blurred), which a frame blurs; see lamp_images.
   void add_stored_light(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
                         std::span<float> out, std::span<float> rate = {}) const;
+  // The veiled lamps, and the periodic copies the veil computes, as seen from
+  // p: which (an index among the veiled lamps, and the copy's lateral cell),
+  // where each is and its intensity toward p (W/sr per band, the stride's
+  // floats). A frame that sees one draws a share `weight` (per band) of its
+  // forward peak's light as a point, blurred with the rest of what scattered
+  // in the peak; given those as `drawn` (with `peak`), add_lamp_veil leaves
+  // that share out of their veil (less weight times optics::DeltaMPeak::small
+  // in the phase functions). In the small-angle limit it is the same light:
+  // one peak scattering at a fraction u of the way from the camera turns the
+  // apparent direction by theta (1 - u). Drawn so, the peak is counted once
+  // per photon that arrives, where the veil counts every scattering of a
+  // photon in it (attenuated with K'), which matters where a photon likely
+  // scattered in it more than once.
+  struct LampImage {
+    int lamp = 0;
+    Eigen::Vector2i copy = Eigen::Vector2i::Zero();
+    Eigen::Vector3d position;
+    std::vector<float> intensity;
+    std::vector<float> weight;  // per band, the share drawn as a point (0 to 1)
+  };
+  void lamp_images(const Eigen::Vector3d& p, std::vector<LampImage>& out) const;
   void add_lamp_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
-                     std::span<float> out, std::span<float> rate = {}) const;
+                     std::span<float> out, std::span<float> rate = {}, std::span<float> peak = {},
+                     std::span<const LampImage> drawn = {}) const;
 
   struct Shared;
   struct Pose;

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "murk/core/lightfield/clearance.h"
@@ -135,26 +136,39 @@ struct TauTrack {
   int stride = 0;
   std::vector<double> t;   // segment ends
   std::vector<float> tau;  // [segment][stride], at the segment's end
+  // The same for the forward peak's share, (c - K') per metre: what scatters
+  // in the peak on the way (the frames' peak blur splits the veil by it).
+  std::vector<float> peak;
   void clear(int s) {
     stride = s;
     t.clear();
     tau.clear();
+    peak.clear();
   }
-  // Optical depth at distance s, for increasing s through one call sequence (cursor).
-  void at(double s, std::size_t& cursor, float* out) const {
+  // Optical depth at distance s, for increasing s through one call sequence
+  // (cursor); with peak_out, the peak's depth too.
+  void at(double s, std::size_t& cursor, float* out, float* peak_out = nullptr) const {
     while (cursor < t.size() && t[cursor] < s) ++cursor;
     if (cursor >= t.size()) {  // past the recorded march: spent light
       for (int k = 0; k < stride; ++k) out[k] = 100.0f;
+      if (peak_out)
+        for (int k = 0; k < stride; ++k) peak_out[k] = 0.0f;
       return;
     }
     const double t0 = cursor ? t[cursor - 1] : 0.0;
     const double f = t[cursor] > t0 ? std::clamp((s - t0) / (t[cursor] - t0), 0.0, 1.0) : 1.0;
-    const float* b = tau.data() + cursor * std::size_t(stride);
     const auto ff = static_cast<float>(f);
+    lerp_row(tau, cursor, ff, out);
+    if (peak_out) lerp_row(peak, cursor, ff, peak_out);
+  }
+
+ private:
+  void lerp_row(const std::vector<float>& rows, std::size_t cursor, float f, float* out) const {
+    const float* b = rows.data() + cursor * std::size_t(stride);
     if (cursor == 0)
-      for (int k = 0; k < stride; ++k) out[k] = ff * b[k];
+      for (int k = 0; k < stride; ++k) out[k] = f * b[k];
     else
-      for (int k = 0; k < stride; ++k) out[k] = b[k - stride] + ff * (b[k] - b[k - stride]);
+      for (int k = 0; k < stride; ++k) out[k] = b[k - stride] + f * (b[k] - b[k - stride]);
   }
 };
 
@@ -192,6 +206,11 @@ struct LightField::Shared {
   // truncated peak already travels with the direct beams. It rings below zero
   // in places; irradiances integrate it unclamped, as the solve's moments are.
   std::vector<float> phase_truncated;
+  // The same layout for the exact ones less their delta-M forward peak
+  // (optics::DeltaMPeak::rest): what the veil of a lamp that a frame draws as
+  // a blurred point scatters with, for the drawn share (LightField::LampImage).
+  // Equal to `phase` without delta-M.
+  std::vector<float> phase_no_peak;
   int kinds = 1, mineral_kind = -1;
   std::vector<std::uint8_t> voxel_kind;  // varying water
   std::vector<float> mineral;  // varying water with a plume: minerals' share of b, [voxel][stride]
@@ -216,6 +235,7 @@ struct LightField::Shared {
   const float* kt_at(std::size_t voxel) const {
     return kt.data() + cell(voxel) * std::size_t(stride);
   }
+  const float* c_at(std::size_t voxel) const { return c.data() + cell(voxel) * std::size_t(stride); }
 
  private:
   void load_sources(const solver::SolvedVolume& v);
@@ -269,12 +289,18 @@ struct Ray {
 struct InScattered {
   float* out = nullptr;
   float* rate = nullptr;
+  // If not null: the share of the lamps' veil in out that scattered in the
+  // forward peak between its point and the ray's origin, (1 - e^{-(c - K') s})
+  // of it, for the frames' peak blur.
+  float* peak = nullptr;
 };
 
 // The phase functions a veil integral uses: the exact ones (what a camera
-// sees), or the delta-M truncated ones the solve scattered with (irradiances:
-// the cut peak already travels with the direct beams).
-enum class VeilPhase { exact, truncated };
+// sees), the exact ones less the share of their forward peak a frame draws
+// as points (VeilQuery::drawn), or the delta-M truncated ones the solve
+// scattered with (irradiances: the cut peak already travels with the direct
+// beams).
+enum class VeilPhase { exact, no_peak, truncated };
 
 // Which veil a ray gathers: with which phase functions, and from every veil
 // lamp or from one.
@@ -285,6 +311,9 @@ struct VeilQuery {
   std::optional<int> lamp;             // an index into Pose::veil_lamps; empty: every veil lamp
   std::optional<Eigen::Vector2i> copy;  // only this copy of each lamp
   int skip_within = -1;                 // >= 0: leave out the copies within this many cells
+  // With VeilPhase::no_peak: the lamp copies the frame draws as points (the
+  // others scatter with the exact phase functions).
+  std::span<const LightField::LampImage> drawn;
 };
 
 // Optical depth of every band along a straight path inside the grid.

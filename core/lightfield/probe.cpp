@@ -53,7 +53,7 @@ ProbeResult LightField::probe(const Eigen::Vector3d& p,
     if (periodic && !pose_->veil_lamps.empty()) {
       detail::track_ray(s, p, o.omega, stop.t, detail::ray_track);
       detail::add_veil(s, *pose_, {p, o.omega, stop.t}, detail::ray_track, {l, nullptr},
-                       {detail::VeilPhase::truncated, std::nullopt, std::nullopt, near});
+                       {detail::VeilPhase::truncated, std::nullopt, std::nullopt, near, {}});
     } else {
       detail::add_sun_veil(s, *pose_, {p, o.omega, stop.t}, {l, nullptr}, detail::VeilPhase::truncated);
     }

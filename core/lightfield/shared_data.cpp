@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "murk/core/lightfield/light_field_internal.h"
+#include "murk/core/optics/forward_peak.h"
 #include "murk/core/optics/phase_function.h"
 #include "murk/core/optics/water_iop.h"
 #include "murk/core/scene/boundaries.h"
@@ -40,6 +41,14 @@ using detail::kMaxStride;
 using detail::kPhaseEntries;
 using detail::kPi;
 using detail::legendre_polynomials;
+
+namespace {
+// The scattering angle of phase-table entry i: sin(theta / 2) = x^2, x = i / (entries - 1).
+double entry_angle(int i) {
+  const double x = double(i) / (kPhaseEntries - 1);
+  return 2.0 * std::asin(std::min(1.0, x * x));
+}
+}  // namespace
 
 LightField::Shared::Shared(const solver::SolvedVolume& v)
     : scene(v.scene),
@@ -146,23 +155,26 @@ void LightField::Shared::build_phase_tables(const solver::SolvedVolume& v) {
   kinds = static_cast<int>(kind_phase.size());
   phase.assign(std::size_t(kinds) * kPhaseEntries * stride, 0.0f);
   phase_truncated.assign(phase.size(), 0.0f);
+  phase_no_peak.assign(phase.size(), 0.0f);
   std::vector<double> legendre(std::size_t(order) + 1);
   for (int kind = 0; kind < kinds; ++kind) {
     std::vector<std::vector<double>> chi;  // per band, l = 0..L, less the truncated share f
+    std::vector<optics::DeltaMPeak> peaks;
     for (int k = 0; k < nb; ++k) {
       chi.push_back(kind_phase[kind][k].legendre_moments(order + 1));
       const double f = v.report.settings.delta_m
                            ? std::clamp(chi.back()[std::size_t(order) + 1], 0.0, 1.0 - 1e-9)
                            : 0.0;
       for (double& moment : chi.back()) moment -= f;
+      peaks.emplace_back(kind_phase[kind][k], order, f);
     }
     for (int i = 0; i < kPhaseEntries; ++i) {
-      const double x = double(i) / (kPhaseEntries - 1);
-      const double theta = 2.0 * std::asin(std::min(1.0, x * x));  // sin(theta / 2) = x^2
+      const double theta = entry_angle(i);
       legendre_polynomials(std::cos(theta), legendre);
       for (int k = 0; k < nb; ++k) {
         const std::size_t at = (std::size_t(kind) * kPhaseEntries + i) * stride + k;
         phase[at] = static_cast<float>(kind_phase[kind][k].eval_angle(theta));
+        phase_no_peak[at] = static_cast<float>(peaks[std::size_t(k)].rest(theta));
         double p = 0.0;
         for (int l = 0; l <= order; ++l)
           p += (2 * l + 1) / (4.0 * kPi) * chi[std::size_t(k)][std::size_t(l)] *

@@ -1,5 +1,6 @@
 add_library(murk_optics
   phase_function.cpp
+  forward_peak.cpp
   pure_water.cpp
   bio_optical.cpp
   jerlov.cpp

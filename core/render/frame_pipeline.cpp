@@ -1,10 +1,12 @@
 #include "murk/core/render/frame_pipeline.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <span>
+
 
 namespace murk::render::detail {
 
@@ -62,10 +64,12 @@ BandFramePipeline::BandFramePipeline(const lightfield::LightField& field, const 
       node_rate_(nodes_ * st_),
       node_length_(nodes_),
       node_sum_(nodes_),
+      node_peak_(options.peak_blur ? nodes_ * st_ : 0),
       light_columns_(ax_, w_),
       blur_(options.peak_blur),
       // Written whole by shade_pixels, so not zeroed first.
       peak_(blur_ ? new float[pixels_ * st_] : nullptr),
+      margin_(std::max(w_, h_) / 4),
       ss_(std::max(1, options.surface_step)),
       whole_(ss_ > 1 && !blur_),
       sx_(w_, ss_),
@@ -84,22 +88,32 @@ BandFramePipeline::BandFramePipeline(const lightfield::LightField& field, const 
   f_.object.assign(pixels_, -1);
 }
 
+// The lamps the frame draws as points, before any veil is computed (the
+// veil leaves their peak out).
+void BandFramePipeline::place_lamps() {
+  lamps_ = lamps_in_view(field_, origin_, world_from_camera_, rays_);
+  for (const LampPoint& l : lamps_) lamp_images_.push_back(l.image);
+}
+
 void BandFramePipeline::add_times(RenderTimes& times) const {
   for (const auto& t : spent_) times += t;
 }
 
 // Pixel px's in-scattered light (st_ floats) and, unless rate is null, its
-// rate of change along the ray, computed along the ray's whole length.
-void BandFramePipeline::in_scattered(std::size_t px, float* out, float* rate, RenderTimes& t) const {
+// rate of change along the ray, computed along the ray's whole length; unless
+// peak is null, the share of it to blur (LightField::add_lamp_veil).
+void BandFramePipeline::in_scattered(std::size_t px, float* out, float* rate, float* peak, RenderTimes& t) const {
   const Eigen::Vector3d d = ray(px);
   const std::span<float> o(out, std::size_t(st_)),
-      r = rate ? std::span<float>(rate, std::size_t(st_)) : std::span<float>();
+      r = rate ? std::span<float>(rate, std::size_t(st_)) : std::span<float>(),
+      pk = peak ? std::span<float>(peak, std::size_t(st_)) : std::span<float>();
   std::fill(o.begin(), o.end(), 0.0f);
   std::fill(r.begin(), r.end(), 0.0f);
+  std::fill(pk.begin(), pk.end(), 0.0f);
   const auto t0 = Clock::now();
   field_.add_stored_light(origin_, d, length_[px], o, r);
   const auto t1 = Clock::now();
-  field_.add_lamp_veil(origin_, d, length_[px], o, r);
+  field_.add_lamp_veil(origin_, d, length_[px], o, r, pk, lamp_images_);
   t.march += std::chrono::duration<double>(t1 - t0).count();
   t.veil += since(t1);
 }
@@ -112,7 +126,8 @@ void BandFramePipeline::light_lattice() {
       const std::size_t node = std::size_t(j) * ax_.n + i;
       const std::size_t px = std::size_t(ay_.pixel(j)) * w_ + ax_.pixel(i);
       node_length_[node] = length_[px];
-      in_scattered(px, node_light_.data() + node * st_, node_rate_.data() + node * st_, spent_[std::size_t(worker)]);
+      in_scattered(px, node_light_.data() + node * st_, node_rate_.data() + node * st_,
+                   blur_ ? node_peak_.data() + node * st_ : nullptr, spent_[std::size_t(worker)]);
       float sum = 0.0f;
       for (int k = 0; k < st_; ++k) sum += node_light_[node * st_ + k];
       node_sum_[node] = sum;
@@ -122,7 +137,8 @@ void BandFramePipeline::light_lattice() {
 
 // A pixel's in-scattered light (st floats): the lattice's, moved to the
 // pixel's ray length, or its own when too few corners have similar lengths.
-void BandFramePipeline::light_at(int x, int y, float* light, RenderTimes& t) const {
+// Unless peak is null (with the peak blur), the share of it to blur, likewise.
+void BandFramePipeline::light_at(int x, int y, float* light, float* peak, RenderTimes& t) const {
   const std::size_t px = std::size_t(y) * w_ + x;
   int j;
   float fy;
@@ -136,6 +152,8 @@ void BandFramePipeline::light_at(int x, int y, float* light, RenderTimes& t) con
   const float len = length_[px];
   float total = 0.0f, usable = 0.0f, lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
   for (int k = 0; k < st_; ++k) light[k] = 0.0f;
+  if (peak)
+    for (int k = 0; k < st_; ++k) peak[k] = 0.0f;
   for (int c = 0; c < 4; ++c) {
     if (weight[c] <= 0.0f) continue;
     total += weight[c];
@@ -150,12 +168,18 @@ void BandFramePipeline::light_at(int x, int y, float* light, RenderTimes& t) con
     float* __restrict l = light;
     const float wc = weight[c];
     for (int k = 0; k < st_; ++k) l[k] += wc * (a[k] + dl * r[k]);
+    if (peak) {
+      const float* __restrict pa = node_peak_.data() + corner[c] * st_;
+      for (int k = 0; k < st_; ++k) peak[k] += wc * pa[k];
+    }
   }
   if (usable >= 0.25f * total && !(hi > kLightSpread * lo)) {
     const float norm = 1.0f / usable;
     for (int k = 0; k < st_; ++k) light[k] *= norm;
+    if (peak)  // the rate moved light[k] to this ray's length; the peak share stays within it
+      for (int k = 0; k < st_; ++k) peak[k] = std::min(peak[k] * norm, std::max(light[k], 0.0f));
   } else {
-    in_scattered(px, light, nullptr, t);
+    in_scattered(px, light, nullptr, peak, t);
   }
 }
 
@@ -205,7 +229,7 @@ void BandFramePipeline::light_surface_nodes() {
     if (!whole_) return;
     const double own_before = t.march + t.veil;
     for (int i = 0; i < sx_.n; ++i) {
-      light_at(sx_.pixel(i), y, light.data(), t);
+      light_at(sx_.pixel(i), y, light.data(), nullptr, t);
       float* out = node_total_.data() + (std::size_t(j) * sx_.n + i) * nb_;
       for (int k = 0; k < nb_; ++k) out[k] += light[k];
     }
@@ -318,7 +342,7 @@ void BandFramePipeline::shade_pixels() {
         for (int k = 0; k < nb_; ++k) out[k] = trans[k] * end[k];
       }
       if (whole_) {
-        light_at(x, y, light.data(), spent_[std::size_t(worker)]);
+        light_at(x, y, light.data(), nullptr, spent_[std::size_t(worker)]);
         for (int k = 0; k < nb_; ++k) out[k] += light[k];
       }
     }
@@ -326,8 +350,11 @@ void BandFramePipeline::shade_pixels() {
   });
 }
 
-// With the peak blur: what scattered in the peak, blurred by the frame's
-// typical peak depth and added to the frame.
+// With the peak blur: what scattered in the peak, and the lamps in view as
+// points (lamp_points.h), blurred by the frame's typical peak depth on a
+// canvas a margin wider than the frame (its border the frame's edge pixels
+// repeated: light is blurred out of the frame as the world beyond it blurs
+// light in), and added to the frame.
 void BandFramePipeline::blur_peak() {
   // The frame's typical peak depth f b D, from the median surface distance.
   const auto t0 = Clock::now();
@@ -341,12 +368,23 @@ void BandFramePipeline::blur_peak() {
   }
   std::vector<double> lambda(static_cast<std::size_t>(nb_));
   for (int k = 0; k < nb_; ++k) lambda[std::size_t(k)] = blur_->peak_rate(k) * median;
-  blur_->apply(w_, h_, st_, std::span<float>(peak_.get(), pixels_ * st_), lambda, workers_);
+  const int m = margin_;
+  const int cw = w_ + 2 * m, ch = h_ + 2 * m;
+  std::vector<float> canvas_store(std::size_t(cw) * ch * st_);
+  const Canvas canvas{cw, ch, m, st_, canvas_store};
+  parallel_rows(ch, workers_, [&](int y, int) {
+    const int fy = std::clamp(y - m, 0, h_ - 1);
+    for (int x = 0; x < cw; ++x) {
+      const float* from = peak_.get() + (std::size_t(fy) * w_ + std::clamp(x - m, 0, w_ - 1)) * st_;
+      std::copy(from, from + st_, canvas.at(x, y));
+    }
+  });
+  add_lamp_points(field_, origin_, lamps_, canvas);
+  blur_->apply(cw, ch, st_, canvas.v, lambda, workers_);
   parallel_rows(h_, workers_, [&](int y, int) {
     for (int x = 0; x < w_; ++x) {
-      const std::size_t px = std::size_t(y) * w_ + x;
-      const float* pk = peak_.get() + px * st_;
-      float* out = f_.radiance.data() + px * nb_;
+      const float* pk = canvas.at(x + m, y + m);
+      float* out = f_.radiance.data() + (std::size_t(y) * w_ + x) * nb_;
       for (int k = 0; k < nb_; ++k) out[k] += pk[k];
     }
   });
@@ -354,17 +392,28 @@ void BandFramePipeline::blur_peak() {
 }
 
 // Every pixel's in-scattered light, from the lattice (light_lattice first),
-// added to the frame.
+// added to the frame; with the peak blur, the share to blur goes to its
+// buffer (blur_peak then).
 void BandFramePipeline::add_in_scattered() {
   parallel_rows(h_, workers_, [&](int y, int worker) {
     RenderTimes& t = spent_[std::size_t(worker)];
-    std::vector<float> light(static_cast<std::size_t>(st_));
+    std::vector<float> light(static_cast<std::size_t>(st_)), peak(light);
     const auto t_row = Clock::now();
     const double own_before = t.march + t.veil;
     for (int x = 0; x < w_; ++x) {
-      light_at(x, y, light.data(), t);
-      float* out = f_.radiance.data() + (std::size_t(y) * w_ + x) * nb_;
-      for (int k = 0; k < nb_; ++k) out[k] += light[k];
+      const std::size_t px = std::size_t(y) * w_ + x;
+      float* out = f_.radiance.data() + px * nb_;
+      if (blur_) {
+        light_at(x, y, light.data(), peak.data(), t);
+        float* pk = peak_.get() + px * st_;
+        for (int k = 0; k < nb_; ++k) {
+          out[k] += light[k] - peak[k];
+          pk[k] += peak[k];
+        }
+      } else {
+        light_at(x, y, light.data(), nullptr, t);
+        for (int k = 0; k < nb_; ++k) out[k] += light[k];
+      }
     }
     t.interpolation += since(t_row) - (t.march + t.veil - own_before);
   });

@@ -4,15 +4,17 @@
 // holds what the stages share: the frame, the camera's origin and rotation,
 // the lattices and their buffers, and the workers' times. render_bands runs,
 // in this order:
+// - with the peak blur: place_lamps (the lamps in view, drawn as points);
 // - with a surface step > 1: trace_surfaces (every pixel's ray to its
 //   surface), light_lattice when interpolating whole (the in-scattered light
 //   at the lattice nodes), light_surface_nodes (end radiance, and what they
 //   receive in all, at the surface-lattice nodes), mark_smooth_cells (which
 //   surface-lattice cells may be interpolated);
 // - shade_pixels: every pixel's surface, lit and attenuated;
-// - with the peak blur: blur_peak (the peak's share, blurred and added);
 // - unless interpolating whole: light_lattice, then add_in_scattered (every
-//   pixel's in-scattered light).
+//   pixel's in-scattered light; with the peak blur, the lamps' veil's peak
+//   share goes to the blur's buffer instead);
+// - with the peak blur: blur_peak (the peak's share, blurred and added).
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "murk/core/lightfield/light_field.h"
+#include "murk/core/render/lamp_points.h"
 #include "murk/core/render/peak_blur.h"
 #include "murk/core/render/renderer.h"
 #include "murk/core/render/trajectory.h"
@@ -72,6 +75,7 @@ class BandFramePipeline {
   bool blurs_peak() const { return blur_ != nullptr; }
 
   // The stages, in render_bands' order (the file's comment).
+  void place_lamps();
   void trace_surfaces();
   void light_lattice();
   void light_surface_nodes();
@@ -90,8 +94,8 @@ class BandFramePipeline {
   Eigen::Vector3d ray(std::size_t px) const {
     return (world_from_camera_ * rays_.direction[px].cast<double>()).normalized();
   }
-  void in_scattered(std::size_t px, float* out, float* rate, RenderTimes& t) const;
-  void light_at(int x, int y, float* light, RenderTimes& t) const;
+  void in_scattered(std::size_t px, float* out, float* rate, float* peak, RenderTimes& t) const;
+  void light_at(int x, int y, float* light, float* peak, RenderTimes& t) const;
   bool surface_from_corners(int x, std::size_t px, int j, float fy, float* out, float* end) const;
 
   const lightfield::LightField& field_;
@@ -112,11 +116,19 @@ class BandFramePipeline {
   const std::size_t nodes_;
   std::vector<float> node_light_, node_rate_, node_length_;
   std::vector<float> node_sum_;  // node_light_ summed over the bands (where the lattice is smooth)
+  // With the peak blur: the share of node_light_ that is the lamps' veil
+  // scattered in the peak on its way to the camera (LightField::add_lamp_veil).
+  std::vector<float> node_peak_;
   const ColumnCells light_columns_;
 
   const PeakBlur* blur_;
   // What scattered in the peak, per pixel (st_ floats), with the peak blur.
   const std::unique_ptr<float[]> peak_;
+  // With the peak blur: how far the blur's canvas reaches past the frame, and
+  // the lamps in view within it (drawn as points, lamp_points.h).
+  const int margin_;
+  std::vector<LampPoint> lamps_;
+  std::vector<lightfield::LightField::LampImage> lamp_images_;  // lamps_' images, for the veil
   // The surface lattice (render_bands says how it is used).
   const int ss_;
   const bool whole_;

@@ -4,25 +4,19 @@
 #include <cmath>
 #include <numbers>
 
+#include "murk/core/optics/forward_peak.h"
 #include "murk/core/optics/water_iop.h"
 #include "murk/core/render/renderer.h"
+#include "murk/core/scene/random.h"
 
 namespace murk::render {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr int kMaxLevels = 8;
-
-double legendre(int l, double x) {
-  double p0 = 1.0, p1 = x;
-  if (l == 0) return p0;
-  for (int k = 2; k <= l; ++k) {
-    const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-    p0 = p1;
-    p1 = p2;
-  }
-  return p1;
-}
+// The peak's angle at this many equal shares, and this many sampled rays
+// for the distribution of the apparent angle (level_weights).
+constexpr int kQuantiles = 1024, kSamples = 4096;
 
 // An image of `c` floats per pixel.
 struct Plane {
@@ -46,7 +40,7 @@ struct View {
 // Half the size, each pixel the mean of the (up to) 2 x 2 it covers. With
 // up_add's weights (each coarse pixel hands out as many pixels' worth as it
 // covers) the pair keeps the image's sum.
-Plane down(const View& in, int threads) {
+Plane halve(const View& in, int threads) {
   Plane out((in.w + 1) / 2, (in.h + 1) / 2, in.c);
   parallel_rows(out.h, threads, [&](int y, int) {
     const int y0 = 2 * y, y1 = std::min(2 * y + 1, in.h - 1);
@@ -92,6 +86,17 @@ void blur5(Plane& p, int threads) {
       }
     }
   });
+}
+
+// The next level down: blurred by a pixel first, so that a point keeps its
+// place (its centroid) whichever pixel of a 2 x 2 it is in; halving alone
+// moves it to the coarse pixel's centre, up to half a coarse pixel at every
+// level, which shifted a lamp's glow by several pixels.
+Plane down(const View& in, int threads) {
+  Plane copy(in.w, in.h, in.c);
+  std::copy(in.v, in.v + copy.v.size(), copy.v.begin());
+  blur5(copy, threads);
+  return halve(View(copy), threads);
 }
 
 // fine = keep * fine + (coarse upsampled bilinearly to fine's size); keep per
@@ -172,57 +177,61 @@ PeakBlur::PeakBlur(const solver::SolvedVolume& volume, double pixels_per_radian)
   const optics::WaterIop iop = optics::make_water_iop(sc.water, sc.wavelengths);
   const int order = volume.sh_order;
   const bool delta_m = volume.report.settings.delta_m;
-  // Scattering angle (log-spaced through the peak) and apparent angle grids.
-  const int n_theta = 3000, n_alpha = 400;
-  std::vector<double> theta(n_theta), d_omega(n_theta);
-  for (int i = 0; i < n_theta; ++i) theta[i] = 1e-7 * std::pow(kPi / 1e-7, double(i) / (n_theta - 1));
-  for (int i = 0; i < n_theta; ++i) {
-    const double lo = i ? 0.5 * (theta[i] + theta[i - 1]) : 0.0, hi = i + 1 < n_theta ? 0.5 * (theta[i] + theta[i + 1]) : kPi;
-    d_omega[i] = 2.0 * kPi * (std::cos(lo) - std::cos(hi));
-  }
-  alpha_.resize(n_alpha);
-  for (int i = 0; i < n_alpha; ++i) alpha_[i] = 1e-6 * std::pow(kPi / 1e-6, double(i) / (n_alpha - 1));
   for (int k = 0; k < sc.wavelengths.size(); ++k) {
     const optics::PhaseFunction& p = iop.phase[std::size_t(k)];
     const std::vector<double> chi = p.legendre_moments(order + 1);
     const double f = delta_m && iop.sigma_s[k] > 0.0 ? std::clamp(chi[std::size_t(order + 1)], 0.0, 1.0 - 1e-9) : 0.0;
     rate_.push_back(f * iop.sigma_s[k]);
-    // The peak: what the truncated series (1 - f) p' leaves of p.
-    std::vector<double> peak(n_theta, 0.0);
-    double total = 0.0;
-    if (f > 0.0)
-      for (int i = 0; i < n_theta; ++i) {
-        const double mu = std::cos(theta[i]);
-        double series = 0.0;
-        for (int l = 0; l <= order; ++l) series += (2 * l + 1) / (4 * kPi) * (chi[std::size_t(l)] - f) * legendre(l, mu);
-        peak[i] = std::max(0.0, p.eval_angle(theta[i]) - series) * d_omega[i];
-        total += peak[i];
-      }
-    // P(alpha <= a) = sum over theta of P(theta) min(1, a / theta), as u is uniform.
-    std::vector<double> cdf(n_alpha, 1.0);
-    if (total > 0.0)
-      for (int a = 0; a < n_alpha; ++a) {
-        double c = 0.0;
-        for (int i = 0; i < n_theta; ++i) c += peak[i] * std::min(1.0, alpha_[a] / theta[i]);
-        cdf[a] = c / total;
-      }
-    alpha_cdf_.push_back(std::move(cdf));
+    // The peak's scattering angle at kQuantiles equal shares.
+    const optics::ForwardPeak peak = optics::forward_peak(optics::DeltaMPeak(p, order, f));
+    std::vector<double> quantile(kQuantiles, 0.0);
+    std::size_t bin = 0;
+    double below = 0.0;
+    for (int j = 0; j < kQuantiles && f > 0.0; ++j) {
+      const double q = (j + 0.5) / kQuantiles;
+      while (bin + 1 < peak.weight.size() && below + peak.weight[bin] < q) below += peak.weight[bin++];
+      quantile[std::size_t(j)] = peak.theta[bin];
+    }
+    theta_quantile_.push_back(std::move(quantile));
   }
 }
 
 std::vector<double> PeakBlur::level_weights(int band, double lambda, int levels) const {
   const std::vector<double> sigma = level_sigmas(levels);
-  const std::vector<double>& cdf = alpha_cdf_[std::size_t(band)];
-  // Several scatterings widen the spread by about sqrt(E[n | n >= 1]).
-  const double widen = lambda > 1e-6 ? std::sqrt(lambda / -std::expm1(-lambda)) : 1.0;
-  auto share_below = [&](double pixels) {  // P(alpha < pixels)
-    const double a = pixels / (pixels_per_radian_ * widen);
-    if (a <= alpha_.front()) return cdf.front() * a / alpha_.front();
-    if (a >= alpha_.back()) return 1.0;
-    const auto it = std::upper_bound(alpha_.begin(), alpha_.end(), a);
-    const std::size_t i = std::size_t(it - alpha_.begin());
-    const double f = (std::log(a) - std::log(alpha_[i - 1])) / (std::log(alpha_[i]) - std::log(alpha_[i - 1]));
-    return cdf[i - 1] + f * (cdf[i] - cdf[i - 1]);
+  // The apparent angle of light that scattered in the peak n >= 1 times on a
+  // ray (n Poisson with mean lambda): each scattering at a uniform fraction u
+  // of the way from the camera turns it by theta (1 - u) in a uniform
+  // azimuth, and the turns add as small-angle vectors. Sampled, seeded: the
+  // same every frame. (Several scatterings both widen the core and, as the
+  // peak's tail is heavy, add their tails: n of them reach n times as far
+  // out as often.)
+  const std::vector<double>& quantile = theta_quantile_[std::size_t(band)];
+  std::vector<double> alpha(kSamples, 0.0);
+  scene::SplitMix64 rng(0x9e3779b97f4a7c15ULL + std::uint64_t(band));
+  const double p_none = std::exp(-lambda);
+  for (double& a : alpha) {
+    // n from Poisson(lambda) given n >= 1, by its cumulative sum.
+    const double u = p_none + (1.0 - p_none) * rng.uniform();
+    double term = p_none, cumulative = p_none;
+    int n = 0;
+    while (cumulative < u && n < 64) {
+      ++n;
+      term *= lambda / n;
+      cumulative += term;
+    }
+    n = std::max(n, 1);
+    double x = 0.0, y = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double theta = quantile[std::min<std::size_t>(kQuantiles - 1, std::size_t(rng.uniform() * kQuantiles))];
+      const double turn = theta * (1.0 - rng.uniform()), phi = 2.0 * kPi * rng.uniform();
+      x += turn * std::cos(phi);
+      y += turn * std::sin(phi);
+    }
+    a = std::hypot(x, y) * pixels_per_radian_;  // in pixels
+  }
+  std::sort(alpha.begin(), alpha.end());
+  auto share_below = [&](double pixels) {
+    return double(std::lower_bound(alpha.begin(), alpha.end(), pixels) - alpha.begin()) / double(alpha.size());
   };
   // A Gaussian of width sigma moves light by 1.25 sigma on average: each
   // level takes the apparent angles within its octave around that.

@@ -7,9 +7,8 @@
 //   e^{-K' D} - e^{-c D}      scattered in the peak at least once: blurred.
 // One scattering by angle theta at a fraction u of the way from the camera
 // shifts the apparent direction by alpha = theta (1 - u); alpha's
-// distribution follows from the peak's shape, p - (1 - f) p' (p exact, p' the
-// truncated SH series). n peak scatterings, Poisson with mean lambda = f b D,
-// widen it by about sqrt(E[n | n >= 1]) = sqrt(lambda / (1 - e^-lambda)).
+// distribution follows from the peak's shape (optics::DeltaMPeak). n peak
+// scatterings, Poisson with mean lambda = f b D, add their turns (sampled).
 // The blur is a sum of Gaussians from an image pyramid, one per octave of
 // alpha, each weighted by the share of alpha in its octave; it preserves the
 // image's total light (up to what it spreads past the image's edges).
@@ -27,7 +26,7 @@ class PeakBlur {
   // for a camera whose central pixels are `pixels_per_radian` apart in water.
   PeakBlur(const solver::SolvedVolume& volume, double pixels_per_radian);
 
-  int bands() const { return static_cast<int>(alpha_cdf_.size()); }
+  int bands() const { return static_cast<int>(theta_quantile_.size()); }
   // f b per band, 1/m: the rate of peak scattering along a ray.
   double peak_rate(int band) const { return rate_[static_cast<std::size_t>(band)]; }
 
@@ -43,10 +42,8 @@ class PeakBlur {
   static std::vector<double> level_sigmas(int levels);
 
  private:
-  // Apparent angle alpha (radians) and, per band, the fraction of single
-  // peak scatterings that land within it.
-  std::vector<double> alpha_;
-  std::vector<std::vector<double>> alpha_cdf_;
+  // Per band, the peak's scattering angle (radians) at equal shares of it.
+  std::vector<std::vector<double>> theta_quantile_;
   std::vector<double> rate_;
   double pixels_per_radian_ = 1.0;
 };

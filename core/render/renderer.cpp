@@ -42,6 +42,7 @@ RenderTimes& RenderTimes::operator+=(const RenderTimes& o) {
 BandFrame render_bands(const lightfield::LightField& field, const Pose& pose, const PixelRays& rays,
                        const CameraMount& mount, const RenderOptions& options, RenderTimes* times) {
   detail::BandFramePipeline frame(field, pose, rays, mount, options);
+  if (frame.blurs_peak()) frame.place_lamps();
   // With a surface step > 1: first the geometry of every pixel and the
   // lighting of the lattice pixels, then every other pixel interpolates
   // between its lattice neighbours when they agree. Without the peak blur,
@@ -55,13 +56,14 @@ BandFrame render_bands(const lightfield::LightField& field, const Pose& pose, co
     frame.mark_smooth_cells();
   }
   frame.shade_pixels();
-  if (frame.blurs_peak()) frame.blur_peak();
-
-  // Every pixel's in-scattered light (already added where surfaces were interpolated whole).
+  // Every pixel's in-scattered light (already added where surfaces were
+  // interpolated whole); with the peak blur, the lamps' veil's peak share
+  // joins the surfaces' in the blur.
   if (!frame.interpolates_whole()) {
     frame.light_lattice();
     frame.add_in_scattered();
   }
+  if (frame.blurs_peak()) frame.blur_peak();
   if (times) frame.add_times(*times);
   return frame.take_frame();
 }

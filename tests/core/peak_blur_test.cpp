@@ -49,11 +49,12 @@ TEST(PeakBlur, KeepsTheLightOfTheImage) {
   // (here 160 x 96: its edges then reflect). Otherwise the odd levels' last
   // pixels stand for half a pixel, and some of the light the blur carries
   // there leaves the frame, as it would through a window: with the image
-  // bright only in its middle, a few tenths of a percent at lambda = 3.
+  // bright only in its middle, about 1 % at lambda = 3 (three scatterings'
+  // tails reach far).
   const auto vol = solve_text(scene_with("{preset: coastal}"));
   const render::PeakBlur blur(vol, 300.0);
   const int stride = 12;
-  for (const auto& [w, h, margin, tolerance] : {std::tuple{160, 96, 0, 1e-5}, std::tuple{157, 101, 30, 1e-2}}) {
+  for (const auto& [w, h, margin, tolerance] : {std::tuple{160, 96, 0, 1e-5}, std::tuple{157, 101, 30, 2e-2}}) {
     std::vector<float> img(std::size_t(w) * h * stride, 0.0f);
     scene::SplitMix64 rng(3);
     for (int y = margin; y < h - margin; ++y)
@@ -118,4 +119,24 @@ trajectory: {frame_rate: 1, generator: {type: straight_pass, from: [-1, 0], to: 
   };
   const auto a = with("true"), b = with("false");
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-6f * b[i]) << i;
+}
+
+TEST(PeakBlur, BlursAPointWhereItIs) {
+  // A point (a lamp in view) spreads evenly about itself, whichever pixel of
+  // the pyramid's 2 x 2 blocks it is in: left and right of it the blurred
+  // light agrees within 5 % out to 80 pixels, on both parities.
+  const auto vol = solve_text(scene_with("{absorption: 0.331, scattering: 0.243, phase: petzold}"));
+  const render::PeakBlur blur(vol, 300.0);
+  const int w = 480, h = 400, stride = 12;
+  for (int x0 : {224, 225}) {
+    std::vector<float> img(std::size_t(w) * h * stride, 0.0f);
+    img[(std::size_t(176) * w + x0) * stride + 1] = 1.0f;
+    const std::vector<double> lambda(std::size_t(stride), 1.0);
+    blur.apply(w, h, stride, img, lambda, 1);
+    for (int dx : {2, 8, 16, 40, 80}) {
+      const double left = img[(std::size_t(176) * w + x0 - dx) * stride + 1];
+      const double right = img[(std::size_t(176) * w + x0 + dx) * stride + 1];
+      EXPECT_NEAR(left / right, 1.0, 0.05) << "at " << dx << " pixels from a point at x = " << x0;
+    }
+  }
 }

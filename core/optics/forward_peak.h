@@ -1,0 +1,49 @@
+#pragma once
+// The delta-M forward peak of a phase function. Delta-M of order L keeps the
+// series (1 - f) p' (moments chi_l - f for l <= L, f = chi_{L+1}) and lets the
+// rest travel with the unscattered light, attenuated by the scaled
+// K' = c - f b instead of c. Light that scattered in the peak still arrives,
+// turned by a small angle: a frame blurs it (render/peak_blur.h), and a lamp
+// in view becomes a blurred point (docs/renderer.md).
+//
+// The peak here is what p has above the series in the forward hemisphere,
+// max(0, p - (1 - f) p'), and nothing behind (the series dips below zero
+// toward the back for a strongly forward p, and that is not light that goes
+// forward), scaled to hold f: the share K' lets through.
+
+#include <vector>
+
+#include "murk/core/optics/phase_function.h"
+
+namespace murk::optics {
+
+class DeltaMPeak {
+ public:
+  // p's peak for delta-M of this SH order with truncated share f (0: none).
+  DeltaMPeak(const PhaseFunction& p, int order, double f);
+
+  // At a scattering angle (radians), per steradian: the peak, and p without it.
+  double peak(double theta) const;
+  double rest(double theta) const { return p_.eval_angle(theta) - peak(theta); }
+  bool empty() const { return !(f_ > 0.0); }
+
+ private:
+  double above_series(double theta) const;
+
+  PhaseFunction p_;
+  int order_;
+  double f_;
+  std::vector<double> chi_;  // p's moments 0..order
+  double scale_ = 1.0;
+};
+
+// The peak as a distribution over the scattering angle: the share of its
+// scatterings in the bin of each angle of a log-spaced grid from 1e-7 rad to
+// pi. `weight` is all zero when there is no peak.
+struct ForwardPeak {
+  std::vector<double> theta;   // radians, increasing
+  std::vector<double> weight;  // per angle, summing to 1 (or all 0)
+};
+ForwardPeak forward_peak(const DeltaMPeak& peak);
+
+}  // namespace murk::optics
