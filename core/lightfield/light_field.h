@@ -96,7 +96,6 @@ class LightField {
   // empty, receives exp(-integral of c ds) (c = a + b: no peak cut out).
   void transmittance(const Eigen::Vector3d& p, const Eigen::Vector3d& d, double t,
                      std::span<float> out, std::span<float> unscaled = {}) const;
-
   // Light scattered toward p into the ray p + s d, 0 <= s <= t, attenuated on
   // the way to p (W m^-2 sr^-1). `rate`, if not empty, receives its derivative
   // with respect to t at t (what a slightly longer ray would add per metre).
@@ -128,7 +127,7 @@ class LightField {
   // floats). A frame that sees one draws a share `weight` (per band) of its
   // forward peak's light as a point, blurred with the rest of what scattered
   // in the peak; given those as `drawn` (with `peak`), add_lamp_veil leaves
-  // that share out of their veil (less weight times optics::DeltaMPeak::small
+  // that share out of their veil (less weight times optics::DeltaMPeak::peak
   // in the phase functions). In the small-angle limit it is the same light:
   // one peak scattering at a fraction u of the way from the camera turns the
   // apparent direction by theta (1 - u). Drawn so, the peak is counted once

@@ -92,7 +92,6 @@ BandFramePipeline::BandFramePipeline(const lightfield::LightField& field, const 
 // veil leaves their peak out).
 void BandFramePipeline::place_lamps() {
   lamps_ = lamps_in_view(field_, origin_, world_from_camera_, rays_);
-  for (const LampPoint& l : lamps_) lamp_images_.push_back(l.image);
 }
 
 void BandFramePipeline::add_times(RenderTimes& times) const {
@@ -113,7 +112,7 @@ void BandFramePipeline::in_scattered(std::size_t px, float* out, float* rate, fl
   const auto t0 = Clock::now();
   field_.add_stored_light(origin_, d, length_[px], o, r);
   const auto t1 = Clock::now();
-  field_.add_lamp_veil(origin_, d, length_[px], o, r, pk, lamp_images_);
+  field_.add_lamp_veil(origin_, d, length_[px], o, r, pk, lamps_.images);
   t.march += std::chrono::duration<double>(t1 - t0).count();
   t.veil += since(t1);
 }
@@ -379,7 +378,7 @@ void BandFramePipeline::blur_peak() {
       std::copy(from, from + st_, canvas.at(x, y));
     }
   });
-  add_lamp_points(field_, origin_, lamps_, canvas);
+  add_lamp_points(lamps_.points, canvas);
   blur_->apply(cw, ch, st_, canvas.v, lambda, workers_);
   parallel_rows(h_, workers_, [&](int y, int) {
     for (int x = 0; x < w_; ++x) {

@@ -127,8 +127,7 @@ class BandFramePipeline {
   // With the peak blur: how far the blur's canvas reaches past the frame, and
   // the lamps in view within it (drawn as points, lamp_points.h).
   const int margin_;
-  std::vector<LampPoint> lamps_;
-  std::vector<lightfield::LightField::LampImage> lamp_images_;  // lamps_' images, for the veil
+  LampsInView lamps_;
   // The surface lattice (render_bands says how it is used).
   const int ss_;
   const bool whole_;

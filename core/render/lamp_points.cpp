@@ -50,11 +50,13 @@ std::optional<PixelPlace> pixel_place(const PixelRays& rays, const Eigen::Vector
   return place;
 }
 
-std::vector<LampPoint> lamps_in_view(const lightfield::LightField& field, const Eigen::Vector3d& origin,
-                                     const Eigen::Matrix3d& world_from_camera, const PixelRays& rays) {
+LampsInView lamps_in_view(const lightfield::LightField& field, const Eigen::Vector3d& origin,
+                          const Eigen::Matrix3d& world_from_camera, const PixelRays& rays) {
   std::vector<lightfield::LightField::LampImage> lamps;
   field.lamp_images(origin, lamps);
-  std::vector<LampPoint> points;
+  LampsInView seen;
+  const std::size_t stride = std::size_t(field.band_stride());
+  std::vector<float> kept(stride), unscattered(stride);
   for (auto& lamp : lamps) {
     const Eigen::Vector3d to = lamp.position - origin;
     const double dist = to.norm();
@@ -69,34 +71,32 @@ std::vector<LampPoint> lamps_in_view(const lightfield::LightField& field, const 
     // the way, 1 - e^{-f b D} (where that is small, the veil's count is right
     // and keeps its exact geometry, which the point's small-angle blur does
     // not). Chosen on the training seeds (docs/validation.md).
-    std::vector<float> kept(std::size_t(field.band_stride())), unscattered(kept);
     field.transmittance(origin, d, dist, kept, unscattered);
-    lamp.weight.resize(kept.size());
-    for (std::size_t k = 0; k < kept.size(); ++k)
+    LampPoint point{*place, std::vector<float>(stride, 0.0f)};
+    lamp.weight.resize(stride);
+    for (std::size_t k = 0; k < stride; ++k) {
       lamp.weight[k] = kept[k] > 0.0f ? 1.0f - std::min(1.0f, unscattered[k] / kept[k]) : 1.0f;
-    points.push_back({std::move(lamp), *place, d, dist});
+      point.irradiance[k] = static_cast<float>(double(lamp.weight[k]) * double(lamp.intensity[k]) *
+                                               double(std::max(0.0f, kept[k] - unscattered[k])) / (dist * dist));
+    }
+    seen.images.push_back(std::move(lamp));
+    seen.points.push_back(std::move(point));
   }
-  return points;
+  return seen;
 }
 
-void add_lamp_points(const lightfield::LightField& field, const Eigen::Vector3d& origin,
-                     std::span<const LampPoint> points, const Canvas& canvas) {
-  const int s = canvas.stride, bands = field.bands();
-  std::vector<float> kept(static_cast<std::size_t>(s)), unscattered(kept);
+void add_lamp_points(std::span<const LampPoint> points, const Canvas& canvas) {
   for (const LampPoint& lamp : points) {
     const double u = lamp.place.xy.x() + canvas.margin, v = lamp.place.xy.y() + canvas.margin;
     const int i = std::clamp(static_cast<int>(std::floor(u)), 0, canvas.width - 2);
     const int j = std::clamp(static_cast<int>(std::floor(v)), 0, canvas.height - 2);
-    field.transmittance(origin, lamp.direction, lamp.distance, kept, unscattered);
-    const double scale = 1.0 / (lamp.distance * lamp.distance * lamp.place.solid_angle);
     const double fu = std::clamp(u - i, 0.0, 1.0), fv = std::clamp(v - j, 0.0, 1.0);
     const double weight[4] = {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv};
     float* corner[4] = {canvas.at(i, j), canvas.at(i + 1, j), canvas.at(i, j + 1), canvas.at(i + 1, j + 1)};
+    const std::size_t bands = std::min(lamp.irradiance.size(), std::size_t(canvas.stride));
     for (int c = 0; c < 4; ++c)
-      for (int k = 0; k < bands; ++k)
-        corner[c][k] += static_cast<float>(weight[c] * scale * double(lamp.image.intensity[std::size_t(k)]) *
-                                           double(lamp.image.weight[std::size_t(k)]) *
-                                           double(std::max(0.0f, kept[std::size_t(k)] - unscattered[std::size_t(k)])));
+      for (std::size_t k = 0; k < bands; ++k)
+        corner[c][k] += static_cast<float>(weight[c] * double(lamp.irradiance[k]) / lamp.place.solid_angle);
   }
 }
 

@@ -39,16 +39,17 @@ std::optional<PixelPlace> pixel_place(const PixelRays& rays, const Eigen::Vector
 // the frame keep their whole veil: placed by extrapolating the rays, their
 // points' glow came out misplaced.
 struct LampPoint {
-  lightfield::LightField::LampImage image;
   PixelPlace place;
-  Eigen::Vector3d direction;  // world frame, unit
-  double distance = 0.0;
+  std::vector<float> irradiance;  // per band, the drawn share of the peak light at the camera, W/m^2
 };
-std::vector<LampPoint> lamps_in_view(const lightfield::LightField& field, const Eigen::Vector3d& origin,
-                                     const Eigen::Matrix3d& world_from_camera, const PixelRays& rays);
+struct LampsInView {
+  std::vector<lightfield::LightField::LampImage> images;  // for LightField::add_lamp_veil
+  std::vector<LampPoint> points;                          // points[i] draws images[i]
+};
+LampsInView lamps_in_view(const lightfield::LightField& field, const Eigen::Vector3d& origin,
+                          const Eigen::Matrix3d& world_from_camera, const PixelRays& rays);
 
-// Adds the points' peak-scattered light to the canvas.
-void add_lamp_points(const lightfield::LightField& field, const Eigen::Vector3d& origin,
-                     std::span<const LampPoint> points, const Canvas& canvas);
+// Adds the points' light to the canvas, as radiance over their pixels.
+void add_lamp_points(std::span<const LampPoint> points, const Canvas& canvas);
 
 }  // namespace murk::render::detail

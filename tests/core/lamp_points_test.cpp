@@ -77,24 +77,25 @@ TEST(LampPoints, DrawsTheLampsPeakScatteredLight) {
   const auto vol = solve_text(lamp_scene(false));
   const lightfield::LightField field(vol);
   const Upward up;
-  const auto points = render::detail::lamps_in_view(field, up.origin, up.world_from_camera, up.rays);
-  ASSERT_EQ(points.size(), 1u);
-  const auto& p = points[0];
+  const auto seen = render::detail::lamps_in_view(field, up.origin, up.world_from_camera, up.rays);
+  ASSERT_EQ(seen.points.size(), 1u);
+  ASSERT_EQ(seen.images.size(), 1u);
+  const auto& p = seen.points[0];
+  const auto& image = seen.images[0];
   const double fx = up.camera.intrinsics().fx;
   EXPECT_NEAR(p.place.xy.x(), 31.5 + 0.1 * fx, 0.05);
   EXPECT_NEAR(p.place.xy.y(), 23.5 - 0.05 * fx, 0.05);
   const double c = 0.5, f_b = 0.81 * 0.4, dist = std::sqrt(0.2 * 0.2 + 0.1 * 0.1 + 4.0);
-  EXPECT_NEAR(p.distance, dist, 1e-9);
+  EXPECT_NEAR((image.position - up.origin).norm(), dist, 1e-9);
   const double kept = std::exp(-(c - f_b) * dist), unscattered = std::exp(-c * dist);
-  const double w = p.image.weight[0];
-  EXPECT_GT(w, 0.0);
-  EXPECT_LE(w, 1.0);
+  const double w = image.weight[0];
+  EXPECT_NEAR(w, 1.0 - std::exp(-f_b * dist), 1e-4) << "the chance of a peak scattering on the way";
   std::vector<float> store(std::size_t(64 + 20) * (48 + 20) * field.band_stride(), 0.0f);
   const render::detail::Canvas canvas{64 + 20, 48 + 20, 10, field.band_stride(), store};
-  render::detail::add_lamp_points(field, up.origin, points, canvas);
+  render::detail::add_lamp_points(seen.points, canvas);
   double sum = 0.0;
   for (std::size_t i = 0; i < store.size(); i += std::size_t(field.band_stride())) sum += double(store[i]);
-  const double expected = w * (kept - unscattered) * double(p.image.intensity[0]) / (dist * dist);
+  const double expected = w * (kept - unscattered) * double(image.intensity[0]) / (dist * dist);
   EXPECT_NEAR(sum * p.place.solid_angle / expected, 1.0, 1e-3) << "float sums and the transmittance table";
 }
 
@@ -103,12 +104,12 @@ TEST(LampPoints, LeavesOutLampsThatAreHiddenOrOutOfView) {
   {
     const auto vol = solve_text(lamp_scene(true));
     const lightfield::LightField field(vol);
-    EXPECT_TRUE(render::detail::lamps_in_view(field, up.origin, up.world_from_camera, up.rays).empty())
+    EXPECT_TRUE(render::detail::lamps_in_view(field, up.origin, up.world_from_camera, up.rays).points.empty())
         << "a cable is in the way";
   }
   const auto vol = solve_text(lamp_scene(false));
   const lightfield::LightField field(vol);
   Eigen::Matrix3d down;
   down << 1, 0, 0, 0, 1, 0, 0, 0, -1;
-  EXPECT_TRUE(render::detail::lamps_in_view(field, up.origin, down, up.rays).empty()) << "looking away";
+  EXPECT_TRUE(render::detail::lamps_in_view(field, up.origin, down, up.rays).points.empty()) << "looking away";
 }
