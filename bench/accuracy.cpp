@@ -10,8 +10,10 @@
 // MURK_ACCURACY_PIXELS=1 prints each lattice pixel's DOM / reference ratio (where a frame errs);
 // MURK_ACCURACY_WINDOW=x0,y0,x1,y1,step takes the reference at that window's pixels instead (not
 // cached), and prints each one's values: a profile across a lamp's glow, say.
+// MURK_ACCURACY_PROBES=1 prints each seabed and probe value beside its reference.
 // --solver: overrides beside each preset (refinement studies). References are
-// cached in DIR/cache: they depend only on the scene.
+// cached in DIR/cache: they depend only on the scene (the frame's on its budget,
+// the points' on --probe-paths).
 // --check: exit 1 when a scene's frame or irradiance error is above the given
 // limits (relative), for the fast subset in the test command.
 #include <algorithm>
@@ -52,7 +54,7 @@ struct Options {
   std::string overrides;
   double reference_seconds = 8.0;
   int reference_paths = 0;  // > 0: this many paths per pixel, not a time budget (the same on every machine)
-  long long probe_paths = 20000;
+  long long probe_paths = 400000;
   std::string out_dir = "accuracy_out";
   double check_frame = 0.0, check_irradiance = 0.0;
   bool print_scenes = false;  // --print: write each seed's scene text and stop
@@ -64,25 +66,16 @@ struct Options {
 constexpr int kReferenceBand = 1;  // 500 nm, the middle of the scene's three bands
 constexpr int kStep = 20;          // the reference's lattice: every 20th pixel, 16 x 12
 
-bench::Reference make_reference(const bench::RandomScene& rs, const scene::SceneDesc& s, const Options& o) {
-  bench::Reference ref;
-  const std::string cache = o.out_dir + "/cache/random_v2_" + std::to_string(rs.seed) + "_" +
-                            (o.reference_paths > 0 ? std::to_string(o.reference_paths) + "paths_"
-                                                   : std::to_string(int(o.reference_seconds)) + "s_") +
-                            std::to_string(o.probe_paths) + ".bin";
-  if (!std::getenv("MURK_ACCURACY_WINDOW") && bench::load_cache(cache, ref)) {
-    ref.seabed_points.clear();
-    ref.probe_points.clear();
-  }
-  const scene::ObjectSet objects(s);
-  const Eigen::Vector3d lo = s.domain.min, size = s.domain.size();
-  const double cx = rs.view.pose.position.x(), cy = rs.view.pose.position.y();
-  // E_d on the seabed under the camera and 1 m to either side (within the domain).
-  for (double dx : {-1.0, 0.0, 1.0})
-    ref.seabed_points.push_back(bench::clear_seabed_point(
-        objects, std::clamp(cx + dx, lo.x() + 0.05 * size.x(), lo.x() + 0.95 * size.x()), cy + 0.4, lo.z()));
-  ref.probe_points.push_back(rs.probe_point);
-  if (!ref.frame.radiance.empty()) return ref;
+// The frame's reference and the points' (seabed and probe irradiances) are
+// cached apart, so that more probe paths do not retrace the frame.
+std::string cache_stem(const bench::RandomScene& rs, const Options& o) {
+  return o.out_dir + "/cache/random_v2_" + std::to_string(rs.seed) + "_" +
+         (o.reference_paths > 0 ? std::to_string(o.reference_paths) + "paths"
+                                : std::to_string(int(o.reference_seconds)) + "s");
+}
+
+void trace_frame(const bench::RandomScene& rs, const scene::SceneDesc& s, const scene::ObjectSet& objects,
+                 const Options& o, bench::Reference& ref) {
   reference::FrameOptions fo;
   fo.bands = {kReferenceBand};
   fo.pixels = bench::reference_pixels(rs.view, objects, 0, kStep, ref.lattice_pixels);
@@ -102,6 +95,9 @@ bench::Reference make_reference(const bench::RandomScene& rs, const scene::Scene
   } else {
     ref.frame = bench::budgeted_reference_frame(s, rs.view, fo, o.reference_seconds);
   }
+}
+
+void trace_points(const scene::SceneDesc& s, const Options& o, bench::Reference& ref) {
   const auto t0 = Clock::now();
   reference::ReferenceOptions po;
   po.paths = o.probe_paths;
@@ -118,7 +114,31 @@ bench::Reference make_reference(const bench::RandomScene& rs, const scene::Scene
     }
   }
   ref.probe_seconds = since(t0);
-  if (!std::getenv("MURK_ACCURACY_WINDOW")) bench::save_cache(cache, ref);
+}
+
+bench::Reference make_reference(const bench::RandomScene& rs, const scene::SceneDesc& s, const Options& o) {
+  bench::Reference ref;
+  const bool window = std::getenv("MURK_ACCURACY_WINDOW") != nullptr;
+  const std::string frame_cache = cache_stem(rs, o) + ".bin";
+  const std::string points_cache = cache_stem(rs, o) + "_points_" + std::to_string(o.probe_paths) + ".bin";
+  const bool have_frame = !window && bench::load_cache(frame_cache, ref);
+  ref.seabed_points.clear();
+  ref.probe_points.clear();
+  for (auto* v : {&ref.seabed_e, &ref.seabed_se, &ref.probe_e, &ref.probe_se}) v->clear();
+  const scene::ObjectSet objects(s);
+  const Eigen::Vector3d lo = s.domain.min, size = s.domain.size();
+  const double cx = rs.view.pose.position.x(), cy = rs.view.pose.position.y();
+  // E_d on the seabed under the camera and 1 m to either side (within the domain).
+  for (double dx : {-1.0, 0.0, 1.0})
+    ref.seabed_points.push_back(bench::clear_seabed_point(
+        objects, std::clamp(cx + dx, lo.x() + 0.05 * size.x(), lo.x() + 0.95 * size.x()), cy + 0.4, lo.z()));
+  ref.probe_points.push_back(rs.probe_point);
+  if (!have_frame) trace_frame(rs, s, objects, o, ref);
+  if (!bench::load_points_cache(points_cache, ref)) {
+    trace_points(s, o, ref);
+    bench::save_points_cache(points_cache, ref);
+  }
+  if (!have_frame && !window) bench::save_cache(frame_cache, ref);
   return ref;
 }
 
@@ -180,6 +200,15 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
         std::fprintf(stderr, "  px %d,%d dom %.4g ref %.4g se %.3g\n", x, y, d, rv,
                      double(ref.frame.stderr_[std::size_t(i)]) / std::max(rv, 1e-30));
     }
+  }
+  if (std::getenv("MURK_ACCURACY_PROBES")) {
+    // Each probe value (E_d then E_u per probe, every band): DOM, reference and its standard error.
+    for (std::size_t i = 0; i < std::min(dom.probe.size(), ref.probe_e.size()); ++i)
+      std::fprintf(stderr, "  probe[%zu] dom %.4g ref %.4g se %.3g\n", i, dom.probe[i], double(ref.probe_e[i]),
+                   double(ref.probe_se[i]));
+    for (std::size_t i = 0; i < std::min(dom.seabed.size(), ref.seabed_e.size()); ++i)
+      std::fprintf(stderr, "  seabed[%zu] at %.3f %.3f dom %.4g ref %.4g se %.3g\n", i, ref.seabed_points[i / 3].x(), ref.seabed_points[i / 3].y(), dom.seabed[i], double(ref.seabed_e[i]),
+                   double(ref.seabed_se[i]));
   }
   r.reference_stderr = ref.frame.relative_stderr();
   return r;

@@ -88,6 +88,20 @@ void save_cache(const std::string& path, const Reference& r) {
   put_vector(out, r.probe_e), put_vector(out, r.probe_se);
 }
 
+bool load_points_cache(const std::string& path, Reference& r) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  get(in, r.probe_seconds);
+  get_vector(in, r.seabed_e), get_vector(in, r.seabed_se), get_vector(in, r.probe_e), get_vector(in, r.probe_se);
+  return bool(in);
+}
+
+void save_points_cache(const std::string& path, const Reference& r) {
+  std::ofstream out(path, std::ios::binary);
+  put(out, r.probe_seconds);
+  put_vector(out, r.seabed_e), put_vector(out, r.seabed_se), put_vector(out, r.probe_e), put_vector(out, r.probe_se);
+}
+
 std::vector<std::array<int, 2>> reference_pixels(const View& view, const scene::ObjectSet& objects, int cable,
                                                  int step, int& lattice_pixels) {
   const int w = view.camera.intrinsics().width, h = view.camera.intrinsics().height;

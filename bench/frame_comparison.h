@@ -32,6 +32,9 @@ struct Reference {
 
 bool load_cache(const std::string& path, Reference& r);
 void save_cache(const std::string& path, const Reference& r);
+// The seabed's and probes' values alone (the points are the caller's).
+bool load_points_cache(const std::string& path, Reference& r);
+void save_points_cache(const std::string& path, const Reference& r);
 
 // The view: where the camera is, what it is, and the pixels the reference traces.
 struct View {
