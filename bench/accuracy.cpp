@@ -276,11 +276,7 @@ void write_summary(const std::vector<Row>& rows, const Options& o, std::ostream&
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  murk::base::keep_freed_memory();
-  const Options o = parse(argc, argv);
+int run(const Options& o) {
   std::filesystem::create_directories(o.out_dir + "/cache");
   std::vector<Row> rows;
   std::vector<std::uint64_t> left_out;
@@ -334,4 +330,17 @@ int main(int argc, char** argv) {
     *out << "\n";
   }
   return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  murk::base::keep_freed_memory();
+  const Options o = parse(argc, argv);
+  try {
+    return run(o);
+  } catch (const scene::SceneError& e) {  // a --solver override the scene reader refused
+    std::fprintf(stderr, "%s\n", e.report().c_str());
+    return 2;
+  }
 }
