@@ -1,6 +1,10 @@
 add_library(murk_scene
   scene_desc.cpp
   scene_loader.cpp
+  water_loader.cpp
+  object_loader.cpp
+  light_loader.cpp
+  solver_loader.cpp
   geometry.cpp
   cable_route.cpp
   cable_loader.cpp

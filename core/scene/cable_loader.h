@@ -2,7 +2,7 @@
 // The loader's rules for a cable's line and burial (docs/scene-format.md,
 // objects): `points` with `burial` as one number or a profile
 // [[s_m, depth_m], ...], or `sections`, each with its points and burial,
-// which become one line with a burial profile. Used by scene_loader.cpp.
+// which become one line with a burial profile. Used by object_loader.cpp.
 
 #include <functional>
 #include <string>
