@@ -69,4 +69,9 @@ if(MURK_BUILD_TESTS)
   # Water with Jerlov's own K_d (1C at 450 nm: 0.25 against 0.162) fails it.
   add_test(NAME bench.water_closure_fast
            COMMAND water_closure --types 1C,5C --nm 450,500,550 --check 0.08)
+  # The campaign's plot (docs/validation.md) still reads the committed CSV.
+  add_test(NAME bench.accuracy_plot
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_plot.py
+                   ${CMAKE_SOURCE_DIR}/docs/validation_random.csv ${CMAKE_CURRENT_BINARY_DIR}/validation_random.png)
+  set_tests_properties(bench.accuracy_plot PROPERTIES LABELS python)
 endif()
