@@ -364,7 +364,7 @@ void LightField::add_lamp_veil(const Eigen::Vector3d& p, const Eigen::Vector3d& 
   if (pose_->veil_lamps.empty() && !shared_->sun_split) return;
   track_ray(*shared_, p, d, t, ray_track);
   detail::VeilQuery query;
-  if (!peak.empty() && !drawn.empty()) {
+  if (!drawn.empty()) {
     query.phase = VeilPhase::no_peak;
     query.drawn = drawn;
   }

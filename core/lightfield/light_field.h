@@ -126,7 +126,7 @@ class LightField {
   // where each is and its intensity toward p (W/sr per band, the stride's
   // floats). A frame that sees one draws a share `weight` (per band) of its
   // forward peak's light as a point, blurred with the rest of what scattered
-  // in the peak; given those as `drawn` (with `peak`), add_lamp_veil leaves
+  // in the peak (sharp without the blur); given those as `drawn`, add_lamp_veil leaves
   // that share out of their veil (less weight times optics::DeltaMPeak::peak
   // in the phase functions). In the small-angle limit it is the same light:
   // one peak scattering at a fraction u of the way from the camera turns the

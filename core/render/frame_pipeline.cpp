@@ -390,6 +390,14 @@ void BandFramePipeline::blur_peak() {
   spent_[0].blur += since(t0) * workers_;  // wall time on every worker
 }
 
+// Without the peak blur, the lamps in view as points added to the frame
+// sharp, as the surfaces' peak-scattered light arrives: their light is in the
+// frame, and their veil no longer counts every scattering in the peak.
+void BandFramePipeline::add_sharp_lamps() {
+  const Canvas frame{w_, h_, 0, nb_, f_.radiance};
+  add_lamp_points(lamps_.points, frame);
+}
+
 // Every pixel's in-scattered light, from the lattice (light_lattice first),
 // added to the frame; with the peak blur, the share to blur goes to its
 // buffer (blur_peak then).

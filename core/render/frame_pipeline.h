@@ -83,6 +83,7 @@ class BandFramePipeline {
   void shade_pixels();
   void blur_peak();
   void add_in_scattered();
+  void add_sharp_lamps();
 
   // Adds the workers' thread seconds to `times`.
   void add_times(RenderTimes& times) const;

@@ -42,7 +42,7 @@ RenderTimes& RenderTimes::operator+=(const RenderTimes& o) {
 BandFrame render_bands(const lightfield::LightField& field, const Pose& pose, const PixelRays& rays,
                        const CameraMount& mount, const RenderOptions& options, RenderTimes* times) {
   detail::BandFramePipeline frame(field, pose, rays, mount, options);
-  if (frame.blurs_peak()) frame.place_lamps();
+  frame.place_lamps();
   // With a surface step > 1: first the geometry of every pixel and the
   // lighting of the lattice pixels, then every other pixel interpolates
   // between its lattice neighbours when they agree. Without the peak blur,
@@ -63,7 +63,10 @@ BandFrame render_bands(const lightfield::LightField& field, const Pose& pose, co
     frame.light_lattice();
     frame.add_in_scattered();
   }
-  if (frame.blurs_peak()) frame.blur_peak();
+  if (frame.blurs_peak())
+    frame.blur_peak();
+  else
+    frame.add_sharp_lamps();
   if (times) frame.add_times(*times);
   return frame.take_frame();
 }

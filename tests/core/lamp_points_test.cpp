@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "murk/core/render/camera.h"
+#include "murk/core/render/frame_maker.h"
+#include "murk/core/render/peak_blur.h"
+#include "murk/core/render/renderer.h"
 #include "murk/core/scene/scene_loader.h"
 #include "murk/core/solver/solver.h"
 
@@ -113,3 +116,47 @@ TEST(LampPoints, LeavesOutLampsThatAreHiddenOrOutOfView) {
   down << 1, 0, 0, 0, 1, 0, 0, 0, -1;
   EXPECT_TRUE(render::detail::lamps_in_view(field, up.origin, down, up.rays).points.empty()) << "looking away";
 }
+
+namespace {
+
+// The light a frame holds, sum of radiance times pixel solid angle (W/m^2
+// at the camera): cos^3 / (fx fy) per pixel of a pinhole.
+double frame_light(const render::BandFrame& f, const render::PixelRays& rays, double fx, double fy) {
+  double sum = 0.0;
+  for (std::size_t px = 0; px < rays.direction.size(); ++px) {
+    const double c = double(rays.direction[px].z());
+    sum += double(f.radiance[px * std::size_t(f.bands)]) * c * c * c / (fx * fy);
+  }
+  return sum;
+}
+
+}  // namespace
+
+TEST(LampPoints, FramesWithoutTheBlurHoldTheBlurredFramesLight) {
+  // The blur only moves light among pixels, so a frame rendered without it
+  // (fast's frames) holds the same light as with it, less what the blur
+  // spreads past the frame's edges: the lamp in view drawn as a sharp point,
+  // its veil leaving the drawn share out. Counting the lamp's peak in its
+  // veil instead (every scattering of a photon in it) holds 14 % more here;
+  // the 4 % allowed is for what the blur spreads past the edges and the
+  // replicated border spreads in (2 % here).
+  const auto vol = solve_text(lamp_scene(false));
+  const lightfield::LightField field(vol);
+  const render::Camera camera(render::Intrinsics::from_fov(64, 48, 60.0));
+  const render::PixelRays rays(camera);
+  render::Pose pose;
+  pose.position = Eigen::Vector3d(0.0, 0.0, 1.0);
+  render::CameraMount up;
+  up.offset = Eigen::Vector3d::Zero();
+  up.tilt_deg = -90.0;
+  const render::PeakBlur blur(vol, render::pixels_per_radian(rays));
+  render::RenderOptions options;
+  options.threads = 1;
+  const double sharp = frame_light(render::render_bands(field, pose, rays, up, options), rays,
+                                   camera.intrinsics().fx, camera.intrinsics().fy);
+  options.peak_blur = &blur;
+  const double blurred = frame_light(render::render_bands(field, pose, rays, up, options), rays,
+                                     camera.intrinsics().fx, camera.intrinsics().fy);
+  EXPECT_NEAR(sharp / blurred, 1.0, 0.04) << "without the blur " << sharp << " W/m^2, with it " << blurred;
+}
+

@@ -118,7 +118,7 @@ TEST(LampVeil, ARayCrossingASideSeesTheNextCellsCopies) {
     f.transmittance(p, d, s, trans);
     const double expected = first[0] + trans[0] * rest[0];
     ASSERT_GT(rest[0], 0.1f * whole[0]) << "the test needs the second cell's copies to matter";
-    EXPECT_NEAR(whole[0] / expected, 1.0, 1e-3)
+    EXPECT_NEAR(double(whole[0]) / expected, 1.0, 1e-3)
         << "veil cells " << cells << ": whole ray " << whole[0] << ", in two pieces " << expected;
   }
 }
