@@ -43,6 +43,16 @@ if(MURK_BUILD_TESTS)
   # layers by optical depth (docs/validation.md).
   add_test(NAME bench.validate_slabs_high
            COMMAND validate --quality high --check 0.01 --problems DISORT1e,DISORT1f)
+  # Radiances (DISOTEST's intensities): the isotropic problems at high to 3 %,
+  # the radiance target for high; the Henyey-Greenstein ones miss it at high's
+  # SH order 1 and converge when it is refined (docs/validation.md), which the
+  # second checks.
+  add_test(NAME bench.validate_radiances_high
+           COMMAND validate --quality high --check-radiance 0.03
+                   --problems DISORT1a,DISORT1b,DISORT1c,DISORT1d,DISORT1e,DISORT1f)
+  add_test(NAME bench.validate_radiances_refined
+           COMMAND validate --quality high --solver "sh_order: 15, directions: S16" --check-radiance 0.03
+                   --problems DISORT3a,DISORT3b)
 endif()
 
 # The seeded random-scene campaign against the Monte Carlo reference.

@@ -2,15 +2,18 @@
 // each with its source), at each quality preset. A problem is a laterally
 // uniform slab (periodic sides) of one water, lit by a beam and/or isotropic
 // radiance from above, over a black or Lambertian bottom; the figures are
-// the downward and upward irradiance at tabulated optical depths. Writes a
-// Markdown table and a CSV (docs/validation.md).
-//   validate [--data FILE] [--quality fast,default,high] [--problems A,B,...]
-//            [--md OUT.md] [--csv OUT.csv] [--check TOL] [--solver "KEY: VALUE, ..."]
+// the downward and upward irradiance at tabulated optical depths and, where
+// published (--radiance-data), the diffuse radiance at the top and bottom in
+// tabulated directions. Writes a Markdown table and a CSV (docs/validation.md).
+//   validate [--data FILE] [--radiance-data FILE] [--quality fast,default,high] [--problems A,B,...]
+//            [--md OUT.md] [--csv OUT.csv] [--check TOL] [--check-radiance TOL] [--solver "KEY: VALUE, ..."]
 // --solver: overrides beside each preset (e.g. "grid: [4, 4, 256]"), for
 // refinement studies.
 // --check TOL: exit 1 unless every flux at or above 1 % of the incident flux
-// is within TOL (relative) of the reference.
+// is within TOL (relative) of the reference; --check-radiance TOL the same for
+// every radiance at or above 1 % of the incident flux over pi.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -36,10 +39,17 @@ struct Level {
   double tau = 0.0, e_down = 0.0, e_up = 0.0;
 };
 
+// A published diffuse radiance: at optical depth tau, in the direction of
+// cosine mu (DISORT's sign: positive moving up).
+struct RadianceLevel {
+  double tau = 0.0, mu = 0.0, intensity = 0.0;
+};
+
 struct Problem {
   std::string id, phase;
   double tau_total = 0.0, omega = 0.0, mu0 = 0.0, fbeam = 0.0, fisot = 0.0, bottom_albedo = 0.0;
   std::vector<Level> levels;
+  std::vector<RadianceLevel> radiances;
   double incident() const { return fbeam * mu0 + kPi * fisot; }
 };
 
@@ -80,6 +90,25 @@ std::vector<Problem> read_problems(const std::string& path) {
   return out;
 }
 
+// Adds each problem's published radiances (problem,tau,mu,intensity rows).
+void read_radiances(const std::string& path, std::vector<Problem>& problems) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  bool header = true;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    const auto f = split(line, ',');
+    if (f.size() != 4) throw std::runtime_error(path + ": expected 4 columns: " + line);
+    const auto it = std::find_if(problems.begin(), problems.end(), [&](const Problem& p) { return p.id == f[0]; });
+    if (it == problems.end()) throw std::runtime_error(path + ": no problem " + f[0] + " in the slab data");
+    it->radiances.push_back({std::stod(f[1]), std::stod(f[2]), std::stod(f[3])});
+  }
+}
+
 constexpr double kDepth = 10.0;  // m; the slab's optical thickness sets its coefficients
 
 // The problem as a murk scene: a 10 m slab, 2.5 m periodic sides.
@@ -113,13 +142,22 @@ scene::SceneDesc problem_scene(const Problem& p, const std::string& quality, con
   return s;
 }
 
+// A flux, or a radiance (its `incident` the incident flux over pi, so that
+// both are judged at or above 1 % of it).
 struct Result {
   std::string problem, quality, quantity;
   double tau = 0.0, reference = 0.0, murk = 0.0, incident = 0.0, seconds = 0.0;
+  bool radiance = false;
   std::array<int, 3> grid{};
   bool judged() const { return reference >= 0.01 * incident; }
   double error() const { return (murk - reference) / reference; }
 };
+
+std::string fmt(double v, const char* f = "%.4g") {
+  char s[32];
+  std::snprintf(s, sizeof s, f, v);
+  return s;
+}
 
 std::vector<Result> run(const Problem& p, const std::string& quality, const std::string& overrides) {
   const scene::SceneDesc s = problem_scene(p, quality, overrides);
@@ -127,9 +165,12 @@ std::vector<Result> run(const Problem& p, const std::string& quality, const std:
   const solver::SolvedVolume v = solver::solve(s, settings);
   const lightfield::LightField field(v);
   std::vector<Result> out;
+  // Just inside the water at the top and the bottom.
+  auto depth = [&](double tau) {
+    return std::clamp(kDepth * (1.0 - tau / p.tau_total), 1e-6 * kDepth, kDepth * (1.0 - 1e-6));
+  };
   for (const Level& l : p.levels) {
-    // Just inside the water at the top and the bottom.
-    const double z = std::clamp(kDepth * (1.0 - l.tau / p.tau_total), 1e-6 * kDepth, kDepth * (1.0 - 1e-6));
+    const double z = depth(l.tau);
     const auto probe = field.probe(Eigen::Vector3d(1.25, 1.25, z), {});
     for (const auto& [name, ref, got] : {std::tuple{"E_d", l.e_down, probe.e_down[0]}, {"E_u", l.e_up, probe.e_up[0]}}) {
       Result r;
@@ -145,13 +186,24 @@ std::vector<Result> run(const Problem& p, const std::string& quality, const std:
       out.push_back(r);
     }
   }
+  for (const RadianceLevel& l : p.radiances) {
+    // Light moving along cosine mu arrives from -mu's side; the problems are
+    // azimuth-independent.
+    const Eigen::Vector3d from(std::sqrt(std::max(0.0, 1.0 - l.mu * l.mu)), 0.0, -l.mu);
+    Result r;
+    r.problem = p.id;
+    r.quality = quality;
+    r.quantity = "L(mu " + fmt(l.mu, "%+.1f") + ")";
+    r.tau = l.tau;
+    r.reference = l.intensity;
+    r.murk = field.radiance(Eigen::Vector3d(1.25, 1.25, depth(l.tau)), from)[0];
+    r.incident = p.incident() / kPi;
+    r.radiance = true;
+    r.seconds = v.report.seconds;
+    r.grid = settings.grid;
+    out.push_back(r);
+  }
   return out;
-}
-
-std::string fmt(double v, const char* f = "%.4g") {
-  char s[32];
-  std::snprintf(s, sizeof s, f, v);
-  return s;
 }
 
 void write_markdown(const std::vector<Result>& results, const std::vector<std::string>& qualities, std::ostream& os) {
@@ -186,8 +238,9 @@ void write_markdown(const std::vector<Result>& results, const std::vector<std::s
 int main(int argc, char** argv) {
   base::keep_freed_memory();
   std::string data = std::string(MURK_SOURCE_DIR) + "/bench/validation/disort_slabs.csv", md, csv, overrides;
+  std::string radiance_data = std::string(MURK_SOURCE_DIR) + "/bench/validation/disort_radiances.csv";
   std::vector<std::string> qualities = {"fast", "default", "high"}, only;
-  double check = -1.0;
+  double check = -1.0, check_radiance = -1.0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--data") data = v;
@@ -195,7 +248,9 @@ int main(int argc, char** argv) {
     else if (a == "--problems") only = split(v, ',');
     else if (a == "--md") md = v;
     else if (a == "--csv") csv = v;
+    else if (a == "--radiance-data") radiance_data = v;
     else if (a == "--check") check = std::stod(v);
+    else if (a == "--check-radiance") check_radiance = std::stod(v);
     else if (a == "--solver") overrides = v;
     else {
       std::cerr << "validate: unknown flag " << a << "\n";
@@ -203,7 +258,9 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<Result> results;
-  for (const Problem& p : read_problems(data)) {
+  std::vector<Problem> problems = read_problems(data);
+  if (!radiance_data.empty()) read_radiances(radiance_data, problems);
+  for (const Problem& p : problems) {
     if (!only.empty() && std::find(only.begin(), only.end(), p.id) == only.end()) continue;
     for (const auto& q : qualities) {
       const auto r = run(p, q, overrides);
@@ -225,15 +282,16 @@ int main(int argc, char** argv) {
           << "," << r.incident << "," << (r.judged() ? fmt(r.error(), "%.5f") : "") << "," << r.seconds << ","
           << r.grid[0] << "," << r.grid[1] << "," << r.grid[2] << "\n";
   }
-  if (check >= 0.0) {
+  if (check >= 0.0 || check_radiance >= 0.0) {
     int bad = 0, judged = 0;
     for (const auto& r : results)
-      if (r.judged()) {
+      if (r.judged() && (r.radiance ? check_radiance : check) >= 0.0) {
+        const double tolerance = r.radiance ? check_radiance : check;
         ++judged;
-        if (std::abs(r.error()) > check) {
+        if (std::abs(r.error()) > tolerance) {
           ++bad;
           std::cerr << "validate: " << r.problem << " " << r.quality << " " << r.quantity << " at tau " << r.tau
-                    << ": " << fmt(100.0 * r.error(), "%+.2f") << " % (tolerance " << 100.0 * check << " %)\n";
+                    << ": " << fmt(100.0 * r.error(), "%+.2f") << " % (tolerance " << 100.0 * tolerance << " %)\n";
         }
       }
     std::cout << judged - bad << " passed, " << bad << " failed\n";
