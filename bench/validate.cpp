@@ -60,10 +60,12 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-std::vector<Problem> read_problems(const std::string& path) {
+// The data rows of a CSV with `columns` fields (after its comment lines and
+// its header), split.
+std::vector<std::vector<std::string>> read_rows(const std::string& path, std::size_t columns) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot read");
-  std::vector<Problem> out;
+  std::vector<std::vector<std::string>> rows;
   bool header = true;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -71,8 +73,16 @@ std::vector<Problem> read_problems(const std::string& path) {
       header = false;
       continue;
     }
-    const auto f = split(line, ',');
-    if (f.size() != 11) throw std::runtime_error(path + ": expected 11 columns: " + line);
+    rows.push_back(split(line, ','));
+    if (rows.back().size() != columns)
+      throw std::runtime_error(path + ": expected " + std::to_string(columns) + " columns: " + line);
+  }
+  return rows;
+}
+
+std::vector<Problem> read_problems(const std::string& path) {
+  std::vector<Problem> out;
+  for (const auto& f : read_rows(path, 11)) {
     if (out.empty() || out.back().id != f[0]) {
       Problem p;
       p.id = f[0];
@@ -92,17 +102,7 @@ std::vector<Problem> read_problems(const std::string& path) {
 
 // Adds each problem's published radiances (problem,tau,mu,intensity rows).
 void read_radiances(const std::string& path, std::vector<Problem>& problems) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read");
-  bool header = true;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    const auto f = split(line, ',');
-    if (f.size() != 4) throw std::runtime_error(path + ": expected 4 columns: " + line);
+  for (const auto& f : read_rows(path, 4)) {
     const auto it = std::find_if(problems.begin(), problems.end(), [&](const Problem& p) { return p.id == f[0]; });
     if (it == problems.end()) throw std::runtime_error(path + ": no problem " + f[0] + " in the slab data");
     it->radiances.push_back({std::stod(f[1]), std::stod(f[2]), std::stod(f[3])});
