@@ -206,9 +206,11 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
     for (std::size_t i = 0; i < std::min(dom.probe.size(), ref.probe_e.size()); ++i)
       std::fprintf(stderr, "  probe[%zu] dom %.4g ref %.4g se %.3g\n", i, dom.probe[i], double(ref.probe_e[i]),
                    double(ref.probe_se[i]));
-    for (std::size_t i = 0; i < std::min(dom.seabed.size(), ref.seabed_e.size()); ++i)
-      std::fprintf(stderr, "  seabed[%zu] at %.3f %.3f dom %.4g ref %.4g se %.3g\n", i, ref.seabed_points[i / 3].x(), ref.seabed_points[i / 3].y(), dom.seabed[i], double(ref.seabed_e[i]),
-                   double(ref.seabed_se[i]));
+    for (std::size_t i = 0; i < std::min(dom.seabed.size(), ref.seabed_e.size()); ++i) {
+      const Eigen::Vector3d& at = ref.seabed_points[i / std::size_t(base.wavelengths.size())];
+      std::fprintf(stderr, "  seabed[%zu] at %.3f %.3f dom %.4g ref %.4g se %.3g\n", i, at.x(), at.y(), dom.seabed[i],
+                   double(ref.seabed_e[i]), double(ref.seabed_se[i]));
+    }
   }
   r.reference_stderr = ref.frame.relative_stderr();
   return r;

@@ -4,7 +4,8 @@
 // deposited as radiance at its sub-pixel place on a canvas that extends the
 // frame by a margin on every side, so that the peak blur then spreads it
 // like the rest of what scattered in the peak (lamps just outside the frame
-// included). Namespace detail: for core/render's frame pipeline.
+// included); a frame without the blur adds the points to itself, sharp.
+// Namespace detail: for core/render's frame pipeline.
 
 #include <Eigen/Core>
 #include <optional>
