@@ -1,10 +1,14 @@
 #include "murk/core/optics/pure_water.h"
 
 #include <cmath>
+#include <iterator>
 
 #include "murk/core/optics/tables/pure_water_tables.h"
 
 namespace murk::optics {
+
+static_assert(tables::kSmithBaker1981Absorption[0].nm == kPureWaterMinNm);
+static_assert(std::end(tables::kSmithBaker1981Absorption)[-1].nm == kPureWaterMaxNm);
 
 double pure_water_absorption(double nm) {
   static const spectral::SpectralTable pope_fry = spectral::make_table(tables::kPopeFry1997Absorption);

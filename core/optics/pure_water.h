@@ -7,6 +7,10 @@
 
 namespace murk::optics {
 
+// Where pure water's absorption is tabulated; a scene's bands must lie inside.
+inline constexpr double kPureWaterMinNm = 200.0;
+inline constexpr double kPureWaterMaxNm = 800.0;
+
 // a_w(lambda) in 1/m.
 double pure_water_absorption(double nm);
 // b_w(lambda) in 1/m, sea water of salinity 35-39 per mille.

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "murk/core/optics/pure_water.h"
+
 namespace murk::scene {
 
 namespace {
@@ -170,6 +172,10 @@ class Reader {
   void item(Wavelengths& w) {
     std::vector<double> c;
     item(c);
+    // The loader's bounds: pure water's absorption is tabulated only there.
+    for (double nm : c)
+      if (!(nm >= optics::kPureWaterMinNm && nm <= optics::kPureWaterMaxNm))
+        throw std::runtime_error("scene archive: band outside the water's tables");
     w = Wavelengths(c);
   }
   void item(spectral::SpectralTable& t) { (*this)(t.nm, t.value); }

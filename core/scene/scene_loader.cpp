@@ -40,6 +40,15 @@ SceneDesc Loader::load(const Node& root) {
   return s;
 }
 
+void Loader::set_wavelengths(const std::vector<double>& centres, const std::string& path,
+                             SceneDesc& s) {
+  try {
+    s.wavelengths = Wavelengths(centres);
+  } catch (const std::invalid_argument& e) {
+    d_.error(path, e.what());
+  }
+}
+
 void Loader::spectrum(MapReader& top, SceneDesc& s) {
   MapReader m(top.get("spectrum"), "spectrum", d_);
   if (!m.valid()) return;
@@ -53,7 +62,7 @@ void Loader::spectrum(MapReader& top, SceneDesc& s) {
     if (auto v = read_number_list(b, m.path("bands"), d_)) {
       bool ok = true;
       for (std::size_t i = 0; i < v->size(); ++i) {
-        if (!check_positive((*v)[i], index_path(m.path("bands"), i), d_)) ok = false;
+        if (!check_range((*v)[i], kBandRange, index_path(m.path("bands"), i), d_)) ok = false;
         if (i > 0 && !((*v)[i] > (*v)[i - 1])) {
           d_.error(index_path(m.path("bands"), i),
                    "bands must be strictly increasing, got " + format_number((*v)[i]) +
@@ -67,14 +76,15 @@ void Loader::spectrum(MapReader& top, SceneDesc& s) {
                                       " bands, got " + std::to_string(v->size()));
         ok = false;
       }
-      if (ok) s.wavelengths = Wavelengths(*v);
+      if (ok) set_wavelengths(*v, m.path("bands"), s);
     }
   } else if (has_range) {
     const auto start = m.number("start", true);
     const auto stop = m.number("stop", true);
     const auto step = m.number("step", true);
     if (start && stop && step) {
-      bool ok = check_positive(*start, m.path("start"), d_) &
+      bool ok = check_range(*start, kBandRange, m.path("start"), d_) &
+                check_range(*stop, kBandRange, m.path("stop"), d_) &
                 check_positive(*step, m.path("step"), d_);
       if (*stop < *start) {
         d_.error(m.path("stop"), "must be >= start (" + format_number(*start) + "), got " +
@@ -86,7 +96,7 @@ void Loader::spectrum(MapReader& top, SceneDesc& s) {
                                      " bands");
         ok = false;
       }
-      if (ok) s.wavelengths = Wavelengths::range(*start, *stop, *step);
+      if (ok) set_wavelengths(Wavelengths::range(*start, *stop, *step).centres(), m.path("step"), s);
     }
   } else {
     m.allow("start");

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "murk/core/optics/pure_water.h"
 #include "murk/core/scene/map_reader.h"
 #include "murk/core/scene/scene_loader.h"
 
@@ -44,6 +45,8 @@ constexpr Range kSpectralRadiance = Range::closed(0.0, 1e3);      // W m^-2 sr^-
 constexpr Range kConcentration = Range::closed(0.0, 1e5);         // mg/m^3 chlorophyll, g/m^3 minerals
 constexpr Range kCdomAbsorption = Range::closed(0.0, 1e3);        // 1/m at 440 nm
 constexpr Range kUnit = Range::closed(0.0, 1.0);                  // albedos
+// nm: band centres, where pure water's absorption is tabulated.
+constexpr Range kBandRange = Range::closed(optics::kPureWaterMinNm, optics::kPureWaterMaxNm);
 constexpr std::size_t kMaxCables = 255;  // ground truth labels cables 1..255 in an 8-bit image
 
 // Everything one load needs: the bands and the error list.
@@ -55,6 +58,7 @@ class Loader {
 
  private:
   void spectrum(MapReader& top, SceneDesc& s);
+  void set_wavelengths(const std::vector<double>& centres, const std::string& path, SceneDesc& s);
   void domain(MapReader& top, SceneDesc& s);
   std::optional<WaterDesc> water(const Node& n, const std::string& path);
   std::optional<PhaseDesc> phase(const Node& n, const std::string& path);

@@ -29,6 +29,9 @@ Wavelengths::Wavelengths(std::span<const double> centres_nm) {
   for (int i = 1; i < n_; ++i) edge_[i] = 0.5 * (centre_[i - 1] + centre_[i]);
   edge_[0] = centre_[0] - (edge_[1] - centre_[0]);
   edge_[n_] = centre_[n_ - 1] + (centre_[n_ - 1] - edge_[n_ - 1]);
+  if (!(edge_[0] > 0.0))
+    throw std::invalid_argument("the first band's lower edge falls at " + std::to_string(edge_[0]) +
+                                " nm: space the bands closer");
 }
 
 Wavelengths Wavelengths::range(double start_nm, double stop_nm, double step_nm) {

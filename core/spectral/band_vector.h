@@ -21,7 +21,8 @@ inline constexpr int kMaxBands = 96;
 class Wavelengths {
  public:
   Wavelengths() = default;
-  // Throws std::invalid_argument when empty, too many, not finite or not increasing.
+  // Throws std::invalid_argument when empty, too many, not finite, not increasing,
+  // or spaced so widely that the first band's lower edge is not positive.
   explicit Wavelengths(std::span<const double> centres_nm);
   static Wavelengths range(double start_nm, double stop_nm, double step_nm);
   static Wavelengths default_bands() { return range(400.0, 600.0, 20.0); }

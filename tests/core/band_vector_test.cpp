@@ -30,6 +30,13 @@ TEST(Wavelengths, RejectsNonIncreasingBands) {
   EXPECT_THROW(Wavelengths{std::vector<double>{}}, std::invalid_argument);
 }
 
+TEST(Wavelengths, RejectsBandsWhoseFirstEdgeIsNotPositive) {
+  // 200 and 700 nm put the first edge at 200 - 250 = -50 nm, where no
+  // spectrum can be integrated; 400 and 700 put it at 250 nm.
+  EXPECT_THROW(Wavelengths{std::vector<double>({200, 700})}, std::invalid_argument);
+  EXPECT_NO_THROW(Wavelengths{std::vector<double>({400, 700})});
+}
+
 TEST(BandVector, ElementwiseArithmetic) {
   BandVector a(3, 2.0), b(3, 0.5);
   b[2] = 4.0;
