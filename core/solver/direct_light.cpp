@@ -76,7 +76,9 @@ class RayTracer {
           // On an object: it absorbs 1 - albedo and re-emits the rest isotropically
           // into the voxel just in front of it.
           const auto& albedo = objects_.albedo(hit->object);
-          const auto cell = g_.locate(p + (t_obj - 1e-6) * d);
+          // Objects repeat across periodic sides, so the hit may be a copy
+          // outside the box: its voxel is the box's own, wrapped.
+          const auto cell = g_.locate(wrapped(p + (t_obj - 1e-6) * d));
           const std::size_t v = g_.index(cell[0], cell[1], cell[2]);
           for (int k = 0; k < nb_; ++k) {
             load_.object_reflected[v * nb_ + k] += albedo[k] * w[k];
@@ -106,12 +108,9 @@ class RayTracer {
         // The march went on across periodic sides without moving p back into
         // the box; the next one starts where p is, so move it there (march
         // clamps a start outside the box to the nearest edge voxel).
-        for (int a = 0; a < 2; ++a)
-          if (a == 0 ? b_.periodic_x : b_.periodic_y) {
-            const double cells = std::floor((p[a] - lo[a]) / ext[a]);
-            cells_before[a] += cells;
-            p[a] = lo[a] + std::fmod(std::fmod(p[a] - lo[a], ext[a]) + ext[a], ext[a]);
-          }
+        const Vec3 in_box = wrapped(p);
+        for (int a = 0; a < 2; ++a) cells_before[a] += std::round((p[a] - in_box[a]) / ext[a]);
+        p = in_box;
         continue;
       }
       for (int k = 0; k < nb_; ++k) load_.tallies[k].escaped += w[k];
@@ -121,6 +120,15 @@ class RayTracer {
   }
 
  private:
+  // p moved by whole periods along the periodic sides into the box.
+  Vec3 wrapped(Vec3 p) const {
+    const Vec3 lo = g_.origin, ext = g_.extent();
+    for (int a = 0; a < 2; ++a)
+      if (a == 0 ? b_.periodic_x : b_.periodic_y)
+        p[a] = lo[a] + std::fmod(std::fmod(p[a] - lo[a], ext[a]) + ext[a], ext[a]);
+    return p;
+  }
+
   const Grid& g_;
   const scene::Boundaries& b_;
   const std::vector<BandMedium>& media_;

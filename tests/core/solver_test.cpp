@@ -179,6 +179,36 @@ solver: {grid: [30, 30, 6], directions: S8, sh_order: 3}
   }
 }
 
+TEST(Solver, SunlightOnAnObjectsPeriodicCopiesStaysWhereItHit) {
+  // A cable along x across a periodic box, under a slanted sun: nothing
+  // varies along x, so neither may the light. The sun's rays cross the sides
+  // before they reach the seabed, and so hit the cable's copies outside the
+  // box; what the cable reflects belongs to the box's own voxel there. (It
+  // went to the voxel nearest the copy, an edge column, which then held up to
+  // 4.6 times the light of the others.)
+  const SolvedVolume v = solve_yaml(R"(
+spectrum: {bands: [500]}
+domain: {size: [3, 3, 12], lateral: periodic, top: water_surface, bottom: seabed}
+water: {absorption: 0.09, scattering: 0.05, phase: {type: henyey_greenstein, g: 0.5}}
+seabed: {albedo: 0.1}
+objects:
+  - {type: cable, points: [[0, 1.5, 0.05], [3, 1.5, 0.05]], radius: 0.05, albedo: 0.5}
+lights: [{type: sun, zenith_deg: 25, azimuth_deg: 30, irradiance: 1.5}]
+solver: {grid: [12, 12, 24], directions: S8, sh_order: 1}
+)",
+                                    1e-6);
+  const lightfield::LightField f(v);
+  // Rows away from the cable, whose contact shadow frames sample.
+  for (const double y : {0.1, 0.5, 2.5, 2.9}) {
+    std::vector<double> along_x;
+    for (const double x : {0.1, 0.8, 1.5, 2.2, 2.9})
+      along_x.push_back(f.radiance({x, y, 6.0}, {0.0, 0.0, -1.0})[0]);
+    for (const double l : along_x)
+      // 1e-3: the sweeps' tolerance and float sums; the bug was a factor of 3.
+      EXPECT_NEAR(l / along_x[2], 1.0, 1e-3) << "looking down at y = " << y;
+  }
+}
+
 TEST(Solver, BeerLambertForACollimatedBeamThroughTheSurface) {
   for (const char* top : {"open", "water_surface"}) {
     const std::string yaml = std::string(R"(
