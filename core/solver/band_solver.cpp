@@ -52,30 +52,32 @@ void add_first_scattering(const Context& ctx, const std::vector<double>& collide
 
 // The first-order state b of one light set: direct light's first scattering,
 // the seabed's reflection of direct light, object reflections and the sky at the top.
-// `veiled` receives the veiled lamps' share of b's source (LightSet::veiled).
+// `drawn` receives the share of b's source that frames compute or draw
+// themselves: the veiled lamps' first scattering (LightSet::veiled) and what
+// the objects reflect of direct light, which a frame sees on their surfaces
+// and would otherwise see again as a glow in the voxels before them.
 void first_order(const Context& ctx, const LightSet& set, int band, const SweepSetup& s,
-                 TransportState& b, Eigen::MatrixXf& veiled) {
+                 TransportState& b, Eigen::MatrixXf& drawn) {
   const Grid& g = ctx.grid;
   const DirectLoad& direct = set.direct;
   const int nb = direct.bands;
   b.resize(s);
   b.set_zero();
-  veiled.setZero(b.source.rows(), b.source.cols());
+  drawn.setZero(b.source.rows(), b.source.cols());
   const double inv_v = 1.0 / g.volume();
   // A veiled lamp's far copies (periodic sides) stay in the solve.
   for (std::size_t i = 0; i < direct.lights.size(); ++i) {
     const LightLoad& light = direct.lights[i];
     add_first_scattering(ctx, light.collided, light.flow, nb, band, s,
-                         i < set.veiled.size() && set.veiled[i] ? veiled : b.source);
+                         i < set.veiled.size() && set.veiled[i] ? drawn : b.source);
     if (!light.far_collided.empty())
       add_first_scattering(ctx, light.far_collided, light.far_flow, nb, band, s, b.source);
   }
-  b.source += veiled;
   for (std::size_t v = 0; v < g.count(); ++v) {
     const double q = direct.object_reflected[v * nb + band];
-    if (q > 0.0)
-      b.source(0, static_cast<Eigen::Index>(v)) += static_cast<float>(q * inv_v / kSqrt4Pi);
+    if (q > 0.0) drawn(0, static_cast<Eigen::Index>(v)) += static_cast<float>(q * inv_v / kSqrt4Pi);
   }
+  b.source += drawn;
   const double a_col = g.voxel.x() * g.voxel.y();
   for (std::size_t c = 0; c < b.seabed.size(); ++c)
     b.seabed[c] = s.seabed_albedo[c] * direct.seabed[c * nb + band] / a_col / s.hemisphere;
@@ -148,15 +150,10 @@ void BandSolver::run(int band, SolvedBand& out, BandReport& rep) {
       out.seabed_diffuse[c] += result_.seabed_in[c];
     }
     all_orders += tx_.source;
-    // The veiled lamps' first scattering is left out: frames compute it along
-    // each ray. The vehicle lamps' set leaves out its whole first order (with
-    // what objects reflect of their direct light, as before).
+    // What frames compute or draw themselves is left out (first_order's
+    // `drawn`). The vehicle lamps' set leaves out its whole first order.
     Eigen::MatrixXf& stored = tx_.source;
-    if (set.vehicle) {
-      stored -= b_.source;
-    } else {
-      stored -= veiled_;
-    }
+    stored -= set.vehicle ? b_.source : drawn_;
     if (set.vehicle) {
       out.vehicle_source.assign(stored.data(), stored.data() + stored.size());
       out.seabed_diffuse_vehicle = result_.seabed_in;
@@ -191,7 +188,7 @@ void BandSolver::run(int band, SolvedBand& out, BandReport& rep) {
 // Solves one light set: leaves b + T x (all orders) in tx_, its first order
 // in b_ and the last sweep in result_, and adds the set's energy tallies.
 void BandSolver::solve_set(const LightSet& set, bool gmres, BandReport& rep) {
-  first_order(ctx_, set, band_, setup_, b_, veiled_);
+  first_order(ctx_, set, band_, setup_, b_, drawn_);
   const double scale = std::max(b_.power(setup_), 1e-300);
   x_ = b_;
   tx_.resize(setup_);

@@ -71,7 +71,7 @@ class BandSolver {
   SweepSetup setup_;
   TransportState b_, x_, tx_;
   IterationScratch scratch_;
-  Eigen::MatrixXf veiled_;  // the veiled lamps' share of b_'s source
+  Eigen::MatrixXf drawn_;  // the share of b_'s source that frames compute or draw themselves
   SweepResult result_;
 };
 

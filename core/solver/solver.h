@@ -126,6 +126,8 @@ struct SolvedVolume {
   Grid grid;
   std::string quadrature;
   int sh_order = 0;
+  // The stored sources leave out what the objects reflect of direct light:
+  // frames see it on the objects' surfaces.
   // The vehicle lamps' light is kept apart: `source` holds the other lights,
   // `vehicle_source` the lamps' orders >= 2 (solved at scene.vehicle).
   bool vehicle_split = false;

@@ -93,8 +93,8 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "3139436a2f62595b"},   {"paper_clear_ocean", "e043ec645cdfaebb"},
-      {"paper_coastal", "21851710b73c68a7"}, {"shallow_sun", "20421dcde834fb1d"},
+      {"auv_survey", "3139436a2f62595b"},   {"paper_clear_ocean", "25fd7e48c73949e8"},
+      {"paper_coastal", "bc53c69f0bd66ac1"}, {"shallow_sun", "20421dcde834fb1d"},
       {"turbid_plume", "4a20bdb1f5046834"},
   };
   for (const auto& [name, want] : pinned)

@@ -209,6 +209,40 @@ solver: {grid: [12, 12, 24], directions: S8, sh_order: 1}
   }
 }
 
+TEST(Solver, StoredLightLeavesOutWhatObjectsReflect) {
+  // Frames draw an object's reflected light on its surface, so the stored
+  // sources, which frames march through, must not hold it again as a glow in
+  // the voxels before the object. In nearly clear water, a ray straight down
+  // past a white cable's side gathers almost nothing more than past a black
+  // one: only what the water scatters of the white one's light.
+  struct Seen { double beside, cable; };
+  auto seen = [](double albedo) {
+    const SolvedVolume v = solve_yaml(R"(
+spectrum: {bands: [500]}
+domain: {size: [2, 2, 4], lateral: periodic, bottom: seabed}
+water: {absorption: 0.1, scattering: 0.002}
+seabed: {albedo: 0.1}
+objects:
+  - {type: cable, points: [[0, 1, 0.3], [2, 1, 0.3]], radius: 0.08, albedo: )" +
+                                      std::to_string(albedo) + R"(}
+lights: [{type: sun, zenith_deg: 0, irradiance: 1.5}]
+solver: {grid: [8, 8, 16], directions: S8, sh_order: 1}
+)",
+                                      1e-6);
+    const lightfield::LightField f(v);
+    const Eigen::Vector3d p(1.0, 1.12, 3.0), d(0.0, 0.0, -1.0);
+    std::vector<float> l(std::size_t(f.band_stride()), 0.0f);
+    f.add_stored_light(p, d, f.trace(p, d).t, l);
+    return Seen{double(l[0]), f.radiance({1.0, 1.0, 3.0}, d)[0]};
+  };
+  const Seen black = seen(0.0), white = seen(1.0);
+  // The water scatters 1e-5 of the cable's radiance into the ray; the glow
+  // was 6 % of it.
+  EXPECT_LT(white.beside - black.beside, 1e-3 * white.cable)
+      << "beside the cable: black " << black.beside << ", white " << white.beside
+      << "; the white cable's radiance " << white.cable;
+}
+
 TEST(Solver, BeerLambertForACollimatedBeamThroughTheSurface) {
   for (const char* top : {"open", "water_surface"}) {
     const std::string yaml = std::string(R"(
