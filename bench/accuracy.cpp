@@ -7,7 +7,8 @@
 //            [--reference-seconds S | --reference-paths N] [--probe-paths N] [--out DIR]
 //            [--check FRAME,IRRADIANCE] [--print]
 // --print: the seeds' scene texts (to reproduce one with murk solve / reference).
-// MURK_ACCURACY_PIXELS=1 prints each lattice pixel's DOM / reference ratio (where a frame errs);
+// MURK_ACCURACY_PIXELS=1 prints each lattice pixel's DOM / reference ratio (where a frame errs),
+// then the cable's pixels;
 // MURK_ACCURACY_WINDOW=x0,y0,x1,y1,step takes the reference at that window's pixels instead (not
 // cached), and prints each one's values: a profile across a lamp's glow, say.
 // MURK_ACCURACY_PROBES=1 prints each seabed and probe value beside its reference.
@@ -170,12 +171,13 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
   std::ostringstream set;
   set << st.grid[0] << "x" << st.grid[1] << "x" << st.grid[2] << " " << v.quadrature << " SH" << st.sh_order;
   r.settings = set.str();
+  // The field's own set-up (the seabed's per-point lamp light) counts as rendering.
+  const auto t_render = Clock::now();
   const lightfield::LightField field(v);
   const render::PixelRays rays(rs.view.camera);
   const render::PeakBlur blur(v, render::pixels_per_radian(rays));
   const render::RenderOptions options = bench::murk_render_options(s.solver.quality, blur);
   bench::DomValues dom;
-  const auto t_render = Clock::now();
   dom.frame = render::render_bands(field, rs.view.pose, rays, rs.view.mount, options, nullptr);
   r.render_s = since(t_render);
   for (const auto& p : ref.seabed_points) {
@@ -199,6 +201,15 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
       if (std::getenv("MURK_ACCURACY_WINDOW"))
         std::fprintf(stderr, "  px %d,%d dom %.4g ref %.4g se %.3g\n", x, y, d, rv,
                      double(ref.frame.stderr_[std::size_t(i)]) / std::max(rv, 1e-30));
+    }
+    // Then the pixels on the cable, which the lattice mostly misses.
+    for (std::size_t i = std::size_t(ref.lattice_pixels); i < ref.frame.pixels.size(); ++i) {
+      const auto [x, y] = ref.frame.pixels[i];
+      const double d = dom.frame.radiance[(std::size_t(y) * std::size_t(dom.frame.width) + std::size_t(x)) *
+                                              std::size_t(dom.frame.bands) + kReferenceBand];
+      const double rv = ref.frame.radiance[i];
+      std::fprintf(stderr, "  cable px %d,%d dom %.4g ref %.4g ratio %.3f se %.3g\n", x, y, d, rv,
+                   rv > 0 ? d / rv : 0.0, double(ref.frame.stderr_[i]) / std::max(rv, 1e-30));
     }
   }
   if (std::getenv("MURK_ACCURACY_PROBES")) {

@@ -8,6 +8,7 @@ add_library(murk_lightfield
   lamp_veil.cpp
   sun_veil.cpp
   surfaces.cpp
+  seabed_first.cpp
   probe.cpp
   error_estimate.cpp)
 add_library(murk::lightfield ALIAS murk_lightfield)

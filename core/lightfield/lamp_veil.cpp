@@ -397,9 +397,9 @@ void LightField::lamp_images(const Eigen::Vector3d& p, std::vector<LampImage>& o
 }
 
 void LightField::veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int lamp,
-                           const Eigen::Vector2i& copy, int depth, float* out) const {
+                           const Eigen::Vector2i& copy, int depth, float* out, bool objects) const {
   const Shared& s = *shared_;
-  const RayStop stop = trace(p, from);
+  const RayStop stop = objects ? trace(p, from) : trace_water(p, from);
   TauTrack& track = ray_track;
   track_ray(s, p, from, stop.t, track);
   add_veil(s, *pose_, {p, from, stop.t}, track, {out, nullptr}, {VeilPhase::truncated, lamp, copy, -1, {}});
@@ -413,7 +413,7 @@ void LightField::veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from
   q.z() = std::min(q.z(), s.grid.origin.z() + s.grid.extent().z() - 1e-9 * s.grid.voxel.z());
   // The mirrored ray starts again in the box: the copy is named from its cell.
   float up[kMaxStride] = {}, t[kMaxStride];
-  veil_into(q, mirror, lamp, copy - detail::lateral_cell(s, p + stop.t * from), depth + 1, up);
+  veil_into(q, mirror, lamp, copy - detail::lateral_cell(s, p + stop.t * from), depth + 1, up, objects);
   transmit(s, p, from, stop.t, t);
   for (int k = 0; k < s.stride; ++k) out[k] += r * t[k] * up[k];
 }

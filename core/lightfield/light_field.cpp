@@ -45,8 +45,11 @@ LightField::LightField(const solver::SolvedVolume& volume) {
               ? lamp_tau_grid(*shared, scene::world_position(*lamp, shared->scene.vehicle), true)
               : TauGrid{});
     }
-  shared_ = std::move(shared);
+  shared_ = shared;
   *this = moved(volume.scene.vehicle);
+  // The lamps' first scattering on the seabed needs the veil, so the field,
+  // at the pose it was solved at; nothing else holds `shared` yet.
+  build_seabed_first(*shared);
 }
 
 LightField LightField::moved(const scene::VehicleDesc& vehicle) const {
@@ -175,6 +178,22 @@ Vec3 wrap_lateral(const LightField::Shared& s, Vec3 q) {
 
 RayStop LightField::trace(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const {
   const Shared& s = *shared_;
+  RayStop stop = trace_water(p, d);
+  const bool clear = stop.end == RayEnd::seabed && s.clearance.clear(p + stop.t * d, -d);
+  if (s.objects.empty() || clear) return stop;
+  if (const auto hit = s.objects.intersect(p, d, 1e-9, stop.t)) {
+    stop.t = hit->t;
+    stop.end = RayEnd::object;
+    stop.object = static_cast<int>(hit->object);
+    stop.normal = hit->normal;
+    const bool periodic = s.bounds.periodic_x || s.bounds.periodic_y;
+    stop.point = periodic ? wrap_lateral(s, p + stop.t * d) : Vec3(p + stop.t * d);
+  }
+  return stop;
+}
+
+RayStop LightField::trace_water(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const {
+  const Shared& s = *shared_;
   const solver::Grid& g = s.grid;
   const Vec3 lo = g.origin, hi = g.origin + g.extent();
   RayStop stop;
@@ -195,15 +214,7 @@ RayStop LightField::trace(const Eigen::Vector3d& p, const Eigen::Vector3d& d) co
     }
   }
   t = std::max(t, 0.0);
-  const bool clear = stop.end == RayEnd::seabed && s.clearance.clear(p + t * d, -d);
   const bool periodic = s.bounds.periodic_x || s.bounds.periodic_y;
-  if (!s.objects.empty() && !clear)
-    if (const auto hit = s.objects.intersect(p, d, 1e-9, t)) {
-      t = hit->t;
-      stop.end = RayEnd::object;
-      stop.object = static_cast<int>(hit->object);
-      stop.normal = hit->normal;
-    }
   stop.t = t;
   stop.point = periodic ? wrap_lateral(s, p + t * d) : Vec3(p + t * d);
   return stop;

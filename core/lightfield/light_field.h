@@ -160,9 +160,21 @@ class LightField {
                        std::span<float> out) const;
   // Adds the first scattering of veil lamp `lamp`'s copy `copy` (cells from
   // the lamp; 0 with open sides) arriving at p from `from`, with the truncated
-  // phase functions, and what the water surface reflects of it.
+  // phase functions, and what the water surface reflects of it. `objects`
+  // false: as if no object stood in the way.
   void veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int lamp,
-                 const Eigen::Vector2i& copy, int depth, float* out) const;
+                 const Eigen::Vector2i& copy, int depth, float* out, bool objects = true) const;
+  // The veiled lamps' first scattering at p, integrated on a set pointed at
+  // each lamp (and its copies within veil_cells + 1 cells): adds the planar
+  // irradiances from above and below and the scalar one to each non-null
+  // array (doubles, per band). `vehicle`: only the vehicle lamps (1), only
+  // the world lamps (0), or both (-1).
+  void add_lamp_first(const Eigen::Vector3d& p, int polar, int vehicle, bool objects, double* e_down,
+                      double* e_up, double* e_scalar) const;
+  // Where a ray ends, the objects left out.
+  RayStop trace_water(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const;
+  // Fills Shared::seabed_first_* (the constructor, before the field is shared).
+  void build_seabed_first(Shared& s) const;
 
   std::shared_ptr<const Shared> shared_;
   std::shared_ptr<const Pose> pose_;

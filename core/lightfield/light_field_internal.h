@@ -94,6 +94,23 @@ inline double heading_of(const scene::VehicleDesc& v) {
   return std::atan2(r(1, 0), r(0, 0));
 }
 
+// The veiled lamps' first scattering's irradiance on the seabed, on a lattice
+// finer than the solve's columns (seabed_first.cpp): frames light a seabed
+// point with it and with the rest of the columns' irradiance, so a spot's
+// scattered light keeps its shape across a column. Empty: no veiled lamp.
+struct SeabedTable {
+  int nx = 0, ny = 0;
+  Vec3 origin = Vec3::Zero();      // the lattice's corner; nodes at cell centres
+  double dx = 1.0, dy = 1.0;       // node spacing, m
+  bool periodic_x = false, periodic_y = false;
+  int stride = 0;
+  std::vector<float> e;  // [node][stride], W/m^2
+
+  bool empty() const { return e.empty(); }
+  // Adds the bilinear value at q (wrapped across periodic sides, clamped at open ones).
+  void add(const Vec3& q, float* out) const;
+};
+
 // Optical depth from each node of a coarse lattice to a lamp, for the veil in
 // water that varies: trilinear between nodes.
 struct TauGrid {
@@ -194,7 +211,13 @@ struct LightField::Shared {
   // Sources [voxel][coef][stride]: the lights that stay put, and (split
   // volumes) the vehicle lamps' orders >= 2. Empty when there is none.
   std::vector<float> fixed, vehicle;
-  std::vector<float> seabed_fixed, seabed_vehicle;  // diffuse irradiance [column][stride]
+  // Diffuse irradiance [column][stride], less the veiled lamps' first
+  // scattering where seabed_first_* carry it per point.
+  std::vector<float> seabed_fixed, seabed_vehicle;
+  // The world lamps' and (in the solve's frame, moved with the vehicle as
+  // seabed_vehicle is) the vehicle lamps' first scattering on the seabed.
+  detail::SeabedTable seabed_first_world, seabed_first_vehicle;
+  bool seabed_per_point = false;  // the solve kept the lamps' first scattering apart
   std::vector<float> seabed_albedo;                 // [stride]
   // The exact phase functions, for the veil: [kind][entry][stride] over
   // x = ((1 - mu) / 2)^(1/4) in [0, 1], fine near the forward peak. Kind 0 is
@@ -361,28 +384,31 @@ inline void transmit(const LightField::Shared& s, const Vec3& from, const Vec3& 
 }
 
 // Bilinear between column centres of a [column][stride] table at (x, y).
+// One axis of a bilinear lookup on n nodes at c (in node units): the two
+// nodes and the weight of the second, wrapped when periodic, clamped if not.
+inline void bilinear_axis(double c, int n, bool periodic, int& i0, int& i1, double& f) {
+  const double fl = std::floor(c);
+  f = c - fl;
+  i0 = static_cast<int>(fl);
+  i1 = i0 + 1;
+  if (periodic) {
+    i0 = solver::wrap_index(i0, n);
+    i1 = solver::wrap_index(i1, n);
+  } else {
+    if (c <= 0.0) i0 = i1 = 0, f = 0.0;
+    if (c >= n - 1) i0 = i1 = n - 1, f = 0.0;
+  }
+}
+
 inline void column_lookup(const LightField::Shared& s, const std::vector<float>& table,
                           const Vec3& q, float* out) {
   const solver::Grid& g = s.grid;
   const double u = (q.x() - g.origin.x()) / g.voxel.x() - 0.5,
                v = (q.y() - g.origin.y()) / g.voxel.y() - 0.5;
-  auto axis = [](double c, int n, bool periodic, int& i0, int& i1, double& f) {
-    const double fl = std::floor(c);
-    f = c - fl;
-    i0 = static_cast<int>(fl);
-    i1 = i0 + 1;
-    if (periodic) {
-      i0 = solver::wrap_index(i0, n);
-      i1 = solver::wrap_index(i1, n);
-    } else {
-      if (c <= 0.0) i0 = i1 = 0, f = 0.0;
-      if (c >= n - 1) i0 = i1 = n - 1, f = 0.0;
-    }
-  };
   int i0, i1, j0, j1;
   double fx, fy;
-  axis(u, g.nx, s.bounds.periodic_x, i0, i1, fx);
-  axis(v, g.ny, s.bounds.periodic_y, j0, j1, fy);
+  bilinear_axis(u, g.nx, s.bounds.periodic_x, i0, i1, fx);
+  bilinear_axis(v, g.ny, s.bounds.periodic_y, j0, j1, fy);
   const int st = s.stride;
   const float* a = table.data() + (std::size_t(i0) + std::size_t(g.nx) * j0) * st;
   const float* b = table.data() + (std::size_t(i1) + std::size_t(g.nx) * j0) * st;

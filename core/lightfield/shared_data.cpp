@@ -131,10 +131,13 @@ void LightField::Shared::load_sources(const solver::SolvedVolume& v) {
   for (int k = 0; k < nb; ++k) {
     const solver::SolvedBand& b = v.bands[k];
     if (b.skipped || b.seabed_diffuse.empty()) continue;
+    // The lamps' first scattering comes back per point (seabed_first_*).
+    if (!b.seabed_first.empty()) seabed_per_point = true;
+    auto at = [](const std::vector<double>& a, std::size_t i) { return a.empty() ? 0.0 : a[i]; };
     for (std::size_t col = 0; col < cols; ++col) {
-      const double veh = b.seabed_diffuse_vehicle.empty() ? 0.0 : b.seabed_diffuse_vehicle[col];
-      seabed_fixed[col * s + k] = static_cast<float>(b.seabed_diffuse[col] - veh);
-      if (v.vehicle_split) seabed_vehicle[col * s + k] = static_cast<float>(veh);
+      const double veh = at(b.seabed_diffuse_vehicle, col);
+      seabed_fixed[col * s + k] = static_cast<float>(b.seabed_diffuse[col] - veh - at(b.seabed_first, col));
+      if (v.vehicle_split) seabed_vehicle[col * s + k] = static_cast<float>(veh - at(b.seabed_first_vehicle, col));
     }
   }
 }

@@ -63,9 +63,13 @@ void lambertian(const LightField::Shared& s, const LightField::Pose& pose, const
     const auto c = static_cast<float>(std::max(0.0, -d.dot(n)));
     for (int k = 0; k < st; ++k) e[k] += irr[k] * c;
   });
-  // Diffuse light from the solved seabed irradiance under q; a surface tilted
-  // away from the zenith sees its share (1 + n_z) / 2 of it.
+  // Diffuse light from the solved seabed irradiance under q, the lamps' first
+  // scattering per point; a surface tilted away from the zenith sees its
+  // share (1 + n_z) / 2 of it.
   column_lookup(s, pose.seabed, q, diffuse);
+  s.seabed_first_world.add(q, diffuse);
+  s.seabed_first_vehicle.add(pose.moved ? pose.to_solve(s, q) : q, diffuse);
+  for (int k = 0; k < st; ++k) diffuse[k] = std::max(diffuse[k], 0.0f);
   const auto sky = static_cast<float>(0.5 * (1.0 + n.z())) * open;
   for (int k = 0; k < st; ++k)
     out[k] = albedo[k] * static_cast<float>(1.0 / kPi) * (e[k] + sky * diffuse[k]);

@@ -56,20 +56,26 @@ void add_first_scattering(const Context& ctx, const std::vector<double>& collide
 // themselves: the veiled lamps' first scattering (LightSet::veiled) and what
 // the objects reflect of direct light, which a frame sees on their surfaces
 // and would otherwise see again as a glow in the voxels before them.
+// `per_point` receives the share of the lamps of LightSet::per_point.
 void first_order(const Context& ctx, const LightSet& set, int band, const SweepSetup& s,
-                 TransportState& b, Eigen::MatrixXf& drawn) {
+                 TransportState& b, Eigen::MatrixXf& drawn, Eigen::MatrixXf& per_point) {
   const Grid& g = ctx.grid;
   const DirectLoad& direct = set.direct;
   const int nb = direct.bands;
   b.resize(s);
   b.set_zero();
   drawn.setZero(b.source.rows(), b.source.cols());
+  per_point.resize(0, 0);
   const double inv_v = 1.0 / g.volume();
   // A veiled lamp's far copies (periodic sides) stay in the solve.
   for (std::size_t i = 0; i < direct.lights.size(); ++i) {
     const LightLoad& light = direct.lights[i];
     add_first_scattering(ctx, light.collided, light.flow, nb, band, s,
                          i < set.veiled.size() && set.veiled[i] ? drawn : b.source);
+    if (i < set.per_point.size() && set.per_point[i]) {
+      if (per_point.size() == 0) per_point.setZero(b.source.rows(), b.source.cols());
+      add_first_scattering(ctx, light.collided, light.flow, nb, band, s, per_point);
+    }
     if (!light.far_collided.empty())
       add_first_scattering(ctx, light.far_collided, light.far_flow, nb, band, s, b.source);
   }
@@ -160,6 +166,15 @@ void BandSolver::run(int band, SolvedBand& out, BandReport& rep) {
     } else {
       out.source.assign(stored.data(), stored.data() + stored.size());
     }
+    if (per_point_.size() > 0) {
+      auto& first = set.vehicle ? out.seabed_first_vehicle : out.seabed_first;
+      first = seabed_from(per_point_, rep);
+    }
+  }
+  // Both or neither: the renderer subtracts each from its columns.
+  if (!out.seabed_first.empty() || !out.seabed_first_vehicle.empty()) {
+    out.seabed_first.resize(albedo.size(), 0.0);
+    if (!out.seabed_diffuse_vehicle.empty()) out.seabed_first_vehicle.resize(albedo.size(), 0.0);
   }
   rep.converged = converged;
   // SH ringing (a strongly back- or forward-peaked phase function at a low
@@ -188,7 +203,7 @@ void BandSolver::run(int band, SolvedBand& out, BandReport& rep) {
 // Solves one light set: leaves b + T x (all orders) in tx_, its first order
 // in b_ and the last sweep in result_, and adds the set's energy tallies.
 void BandSolver::solve_set(const LightSet& set, bool gmres, BandReport& rep) {
-  first_order(ctx_, set, band_, setup_, b_, drawn_);
+  first_order(ctx_, set, band_, setup_, b_, drawn_, per_point_);
   const double scale = std::max(b_.power(setup_), 1e-300);
   x_ = b_;
   tx_.resize(setup_);
@@ -271,6 +286,27 @@ void BandSolver::report_progress(int sweeps, double residual, double remaining_s
       std::max(0.0, remaining_sweeps) * per_sweep +
       left_bands * per_sweep * (sweeps + remaining_sweeps) / std::max(1, ctx_.settings.threads);
   ctx_.control->on_progress(p);
+}
+
+// The seabed irradiance that `source` brings without scattering: swept, then
+// handed over at the periodic sides and the water surface until what is left
+// is negligible (frames' per-point veil follows the same paths).
+std::vector<double> BandSolver::seabed_from(const Eigen::MatrixXf& source, BandReport& rep) {
+  const std::size_t cols = ctx_.grid.columns();
+  std::vector<double> seabed(ctx_.bounds.seabed ? cols : 0, 0.0);
+  alone_.resize(setup_);
+  alone_.set_zero();
+  alone_.source = source;
+  const double start = std::max(alone_.power(setup_), 1e-300);
+  constexpr int kMaxHandOvers = 64;
+  for (int pass = 0; pass < kMaxHandOvers; ++pass) {
+    timed_sweep(alone_, rep);
+    for (std::size_t c = 0; c < seabed.size(); ++c) seabed[c] += result_.seabed_in[c];
+    alone_.set_zero();
+    hand_over(setup_, result_, alone_);
+    if (alone_.power(setup_) < 1e-6 * start) break;
+  }
+  return seabed;
 }
 
 void BandSolver::timed_sweep(const TransportState& x, BandReport& rep) {

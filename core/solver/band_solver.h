@@ -30,6 +30,10 @@ struct LightSet {
   // Per light of `direct`: frames compute its first scattering along each ray
   // (the veil), so the stored source leaves it out. Empty: none is.
   std::vector<bool> veiled;
+  // Per light of `direct`: a lamp whose veil frames compute, and so also the
+  // seabed irradiance of its first scattering, per point
+  // (SolvedBand::seabed_first; open sides only).
+  std::vector<bool> per_point;
 };
 
 // Everything the bands share.
@@ -65,6 +69,7 @@ class BandSolver {
   void check_cancel() const;
   void report_progress(int sweeps, double residual, double remaining_sweeps, double per_sweep);
   void timed_sweep(const TransportState& x, BandReport& rep);
+  std::vector<double> seabed_from(const Eigen::MatrixXf& source, BandReport& rep);
 
   Context& ctx_;
   int band_ = 0;
@@ -72,6 +77,8 @@ class BandSolver {
   TransportState b_, x_, tx_;
   IterationScratch scratch_;
   Eigen::MatrixXf drawn_;  // the share of b_'s source that frames compute or draw themselves
+  Eigen::MatrixXf per_point_;  // the per-point lamps' share of b_'s source (LightSet::per_point)
+  TransportState alone_;       // a source swept without scattering (seabed_from)
   SweepResult result_;
 };
 

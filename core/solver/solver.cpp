@@ -447,11 +447,18 @@ void load_light_sets(Context& ctx, const scene::SceneDesc& scene, const SolvedVo
   const bool veiled_lamps = vol.world_split || vol.vehicle_split;
   const LoadOptions load_options{ctx.settings.rays_per_patch, veiled_lamps ? vol.veil_cells : -1};
   auto make_set = [&](const scene::SceneDesc& sc, bool vehicle, bool sky) {
-    LightSet set{load_direct(sc, ctx.grid, ctx.bounds, ctx.media, objects, load_options), vehicle, sky, {}};
-    // One entry per direct load: lamps and suns have one, the sky none.
+    LightSet set{load_direct(sc, ctx.grid, ctx.bounds, ctx.media, objects, load_options), vehicle, sky, {}, {}};
+    // One entry per direct load: lamps and suns have one, the sky none. The
+    // lamps whose veil frames compute also light the seabed per point there,
+    // but with periodic sides (where each point would integrate the copies:
+    // 25 or more times the cost of a frame).
+    const bool periodic = ctx.bounds.periodic_x || ctx.bounds.periodic_y;
     for (const auto& l : sc.lights)
-      if (!std::holds_alternative<scene::SkyDesc>(l.light))
+      if (!std::holds_alternative<scene::SkyDesc>(l.light)) {
         set.veiled.push_back((vol.world_split && is_world_lamp(l)) || (vol.sun_split && is_sun(l)));
+        set.per_point.push_back(!periodic &&
+                                ((vol.world_split && is_world_lamp(l)) || (vehicle && is_vehicle_lamp(l))));
+      }
     if (set.veiled.size() != set.direct.lights.size()) throw std::logic_error("solve: light loads out of step");
     return set;
   };
@@ -467,6 +474,12 @@ void load_light_sets(Context& ctx, const scene::SceneDesc& scene, const SolvedVo
   } else {
     ctx.sets.push_back(make_set(scene, false, true));
   }
+  const bool per_point = std::any_of(ctx.sets.begin(), ctx.sets.end(), [](const LightSet& set) {
+    return std::find(set.per_point.begin(), set.per_point.end(), true) != set.per_point.end();
+  });
+  if (per_point)
+    report.decisions.push_back({"seabed light", "a lamp's scattered light is sharper on the seabed than a voxel column",
+                                "its first scattering's share of the columns is kept apart; frames compute it per point"});
   report.direct_seconds = seconds_since(t_phase);
   const int nb = scene.wavelengths.size();
   ctx.seabed_albedo.assign(ctx.bounds.seabed ? ctx.grid.columns() * nb : 0, 0.0);

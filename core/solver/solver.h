@@ -118,6 +118,11 @@ struct SolvedBand {
   std::vector<double> seabed_diffuse;  // irradiance per column, W/m^2, every light
   std::vector<double>
       seabed_diffuse_vehicle;         // split volumes: the vehicle lamps' share of seabed_diffuse
+  // The share of seabed_diffuse (and of seabed_diffuse_vehicle) that the
+  // veiled lamps' first scattering brings, as the grid resolves it: frames
+  // compute that light per point instead of from the columns' means. Empty
+  // when no lamp is veiled, and with periodic sides.
+  std::vector<double> seabed_first, seabed_first_vehicle;
   std::vector<double> seabed_albedo;  // per column
 };
 

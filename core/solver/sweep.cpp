@@ -330,7 +330,6 @@ void sweep(const SweepSetup& s, const TransportState& x, SweepResult& out) {
 }
 
 void scatter(const SweepSetup& s, const SweepResult& r, TransportState& next) {
-  const Grid& g = *s.grid;
   const BandMedium& m = *s.medium;
   const Eigen::Index nv = r.moments.cols();
   next.source.resize(r.moments.rows(), nv);
@@ -343,7 +342,11 @@ void scatter(const SweepSetup& s, const SweepResult& r, TransportState& next) {
   next.seabed.assign(r.seabed_in.size(), 0.0);
   for (std::size_t c = 0; c < r.seabed_in.size(); ++c)
     next.seabed[c] = s.seabed_albedo[c] * r.seabed_in[c] / s.hemisphere;
-  const std::size_t cols = g.columns();
+  hand_over(s, r, next);
+}
+
+void hand_over(const SweepSetup& s, const SweepResult& r, TransportState& next) {
+  const std::size_t cols = s.grid->columns();
   next.top_in.assign(r.top_out.size(), 0.0f);
   for (std::size_t d = 0; d < s.quad->size(); ++d) {
     if (s.surface_reflectance[d] <= 0.0) continue;

@@ -75,5 +75,8 @@ void sweep(const SweepSetup& s, const TransportState& x, SweepResult& out);
 // T: the next order's state from a sweep (scattering, Lambertian seabed,
 // surface reflection, periodic hand-over).
 void scatter(const SweepSetup& s, const SweepResult& r, TransportState& next);
+// The part of T that moves light without a collision: the water surface's
+// reflection and the periodic hand-over (next's top_in, x_in and y_in).
+void hand_over(const SweepSetup& s, const SweepResult& r, TransportState& next);
 
 }  // namespace murk::solver

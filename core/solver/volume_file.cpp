@@ -132,6 +132,8 @@ void write_volume(const SolvedVolume& v, const std::string& path) {
     w.vec(b.seabed_direct);
     w.vec(b.seabed_diffuse);
     w.vec(b.seabed_diffuse_vehicle);
+    w.vec(b.seabed_first);
+    w.vec(b.seabed_first_vehicle);
     w.vec(b.seabed_albedo);
   }
   // The report.
@@ -230,6 +232,8 @@ SolvedVolume read_volume(const std::string& path) {
     b.seabed_direct = r.vec<double>();
     b.seabed_diffuse = r.vec<double>();
     b.seabed_diffuse_vehicle = r.vec<double>();
+    b.seabed_first = r.vec<double>();
+    b.seabed_first_vehicle = r.vec<double>();
     b.seabed_albedo = r.vec<double>();
     v.bands.push_back(std::move(b));
   }
@@ -279,6 +283,9 @@ SolvedVolume read_volume(const std::string& path) {
       throw std::runtime_error(path + ": vehicle source array does not match the grid");
     if (b.seabed_diffuse_vehicle.size() != (v.vehicle_split ? b.seabed_diffuse.size() : 0))
       throw std::runtime_error(path + ": vehicle seabed irradiance does not match the grid");
+    if (!b.seabed_first.empty() && (b.seabed_first.size() != b.seabed_diffuse.size() ||
+                                    b.seabed_first_vehicle.size() != b.seabed_diffuse_vehicle.size()))
+      throw std::runtime_error(path + ": the lamps' seabed irradiance does not match the grid");
   }
   return v;
 }

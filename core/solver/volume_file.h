@@ -12,7 +12,7 @@
 namespace murk::solver {
 
 // 4: the scene as its typed archive (scene_archive.h) instead of YAML text.
-inline constexpr std::uint32_t kVolumeFormatVersion = 6;
+inline constexpr std::uint32_t kVolumeFormatVersion = 7;
 
 // Throws std::system_error when the file cannot be written (ENOSPC: the disk is full).
 void write_volume(const SolvedVolume& v, const std::string& path);

@@ -27,7 +27,8 @@ std::size_t volume_bytes(const solver::SolvedVolume& v) {
   for (const auto& b : v.bands) {
     const auto& m = b.medium;
     n += vector_bytes(b.source) + vector_bytes(b.seabed_direct) + vector_bytes(b.seabed_diffuse) +
-         vector_bytes(b.seabed_albedo) + vector_bytes(m.sigma_a) + vector_bytes(m.sigma_s) + vector_bytes(m.sigma_t) +
+         vector_bytes(b.seabed_diffuse_vehicle) + vector_bytes(b.seabed_first) +
+         vector_bytes(b.seabed_first_vehicle) + vector_bytes(b.seabed_albedo) + vector_bytes(m.sigma_a) + vector_bytes(m.sigma_s) + vector_bytes(m.sigma_t) +
          vector_bytes(m.trunc_f) + vector_bytes(m.sigma_s_unscaled) + std::size_t(m.chi.size()) * sizeof(double);
   }
   return n;

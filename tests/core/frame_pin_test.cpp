@@ -93,9 +93,9 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "3139436a2f62595b"},   {"paper_clear_ocean", "25fd7e48c73949e8"},
-      {"paper_coastal", "bc53c69f0bd66ac1"}, {"shallow_sun", "20421dcde834fb1d"},
-      {"turbid_plume", "4a20bdb1f5046834"},
+      {"auv_survey", "3139436a2f62595b"},   {"paper_clear_ocean", "4593db851266384b"},
+      {"paper_coastal", "db8430cba7e4f8bc"}, {"shallow_sun", "20421dcde834fb1d"},
+      {"turbid_plume", "e55aa0d2498d8b9f"},
   };
   for (const auto& [name, want] : pinned)
     EXPECT_EQ(frame_hash(name), want) << name << ": the frame's bytes changed; if that is meant, re-pin and say why";

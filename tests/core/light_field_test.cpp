@@ -151,7 +151,10 @@ TEST(LightField, MovedVehicleLightMatchesASolveAtTheNewPose) {
   // quadrature and the direct-light rays onto themselves (equal to float
   // rounding); a shift by whole voxels keeps the lamp's place in its voxel
   // but changes the boundary patches its direct-light rays aim at (equal to
-  // that sampling, ~0.1 %).
+  // that sampling, ~0.1 %). The seabed's light from the lamp's first
+  // scattering is integrated per point on sets pointed at the lamp, whose
+  // azimuths do not turn with it: the surfaces' radiance is equal to that
+  // quadrature (~0.03 %) when turned.
   auto scene = [](double x, double y, double yaw) {
     return "domain: {size: [4, 4, 2], origin: [-2, -2, 0], lateral: periodic}\n"
            "spectrum: {bands: [500]}\n"
@@ -167,7 +170,7 @@ TEST(LightField, MovedVehicleLightMatchesASolveAtTheNewPose) {
            "solver: {grid: [8, 8, 4], directions: S4, sh_order: 3, tolerance: 1e-6}\n";
   };
   const lightfield::LightField here(solve_text(scene(0, 0, 0)));
-  auto compare = [&](double x, double y, double yaw, double tolerance) {
+  auto compare = [&](double x, double y, double yaw, double tolerance, double surface_tolerance) {
     const auto there = solve_text(scene(x, y, yaw));
     const lightfield::LightField moved = here.moved(there.scene.vehicle), solved(there);
     const Eigen::Vector3d camera = there.scene.vehicle.position + Eigen::Vector3d(0.13, 0.31, -0.1);
@@ -186,11 +189,11 @@ TEST(LightField, MovedVehicleLightMatchesASolveAtTheNewPose) {
       eb.push_back(v);
     }
     EXPECT_LT(relative_rms(a, b), tolerance) << "moved by " << x << ", " << y << ", turned " << yaw;
-    EXPECT_LT(relative_rms(ea, eb), tolerance)
+    EXPECT_LT(relative_rms(ea, eb), surface_tolerance)
         << "moved by " << x << ", " << y << ", turned " << yaw;
   };
-  compare(0, 0, 90, 1e-5);
-  compare(1.0, -0.5, 0, 3e-3);
+  compare(0, 0, 90, 1e-5, 1e-3);
+  compare(1.0, -0.5, 0, 3e-3, 3e-3);
 }
 
 TEST(LightField, WorldLampVeilCarriesThePeakedFirstScatteringToTheReference) {
