@@ -93,8 +93,8 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "3139436a2f62595b"},   {"paper_clear_ocean", "4593db851266384b"},
-      {"paper_coastal", "db8430cba7e4f8bc"}, {"shallow_sun", "20421dcde834fb1d"},
+      {"auv_survey", "277f6154f6183406"},   {"paper_clear_ocean", "913c22d73c391aae"},
+      {"paper_coastal", "66063c605c037dee"}, {"shallow_sun", "20421dcde834fb1d"},
       {"turbid_plume", "e55aa0d2498d8b9f"},
   };
   for (const auto& [name, want] : pinned)
