@@ -111,6 +111,11 @@ struct SeabedTable {
   void add(const Vec3& q, float* out) const;
 };
 
+// How many lattice nodes per column (along each axis) seabed_first.cpp
+// computes for `lamps` veiled lamps, or 0 when that would cost too much (the
+// columns then keep the lamps' first scattering).
+int seabed_nodes_per_column(std::size_t columns, int lamps);
+
 // Optical depth from each node of a coarse lattice to a lamp, for the veil in
 // water that varies: trilinear between nodes.
 struct TauGrid {

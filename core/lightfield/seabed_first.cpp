@@ -22,12 +22,18 @@ namespace murk::lightfield {
 namespace {
 
 constexpr int kNodesPerColumn = 4;       // along each axis, at most
-constexpr std::size_t kMaxNodes = 16384;  // fewer per column on big grids
+constexpr std::size_t kMaxNodes = 16384;  // nodes times lamps: fewer per column on big grids
 constexpr int kPolar = 5;                // each lamp's pointed set: 10 x 10 directions
 
 }  // namespace
 
 namespace detail {
+
+int seabed_nodes_per_column(std::size_t columns, int lamps) {
+  const double work = double(columns) * std::max(lamps, 1);
+  if (work > double(kMaxNodes)) return 0;
+  return std::clamp(static_cast<int>(std::sqrt(double(kMaxNodes) / work)), 1, kNodesPerColumn);
+}
 
 void SeabedTable::add(const Vec3& q, float* out) const {
   if (e.empty()) return;
@@ -49,8 +55,9 @@ void SeabedTable::add(const Vec3& q, float* out) const {
 void LightField::build_seabed_first(Shared& s) const {
   if (!s.seabed_per_point || !s.bounds.seabed || pose_->veil_lamps.empty()) return;
   const solver::Grid& g = s.grid;
-  const int per_column = std::clamp(
-      static_cast<int>(std::sqrt(double(kMaxNodes) / double(g.columns()))), 1, kNodesPerColumn);
+  const int per_column =
+      detail::seabed_nodes_per_column(g.columns(), static_cast<int>(pose_->veil_lamps.size()));
+  if (per_column == 0) return;
   for (const int vehicle : {0, 1}) {
     const bool any = std::any_of(pose_->veil_lamps.begin(), pose_->veil_lamps.end(),
                                  [&](int l) { return pose_->lamps[std::size_t(l)].vehicle == (vehicle == 1); });

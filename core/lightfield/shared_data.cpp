@@ -128,16 +128,26 @@ void LightField::Shared::load_sources(const solver::SolvedVolume& v) {
   const std::size_t cols = grid.columns();
   seabed_fixed.assign(cols * s, 0.0f);
   if (v.vehicle_split) seabed_vehicle.assign(cols * s, 0.0f);
+  // The lamps' first scattering comes back per point (seabed_first_*), unless
+  // that would cost too much.
+  int lamps = 0;
+  for (const auto& l : v.scene.lights)
+    if (const auto* lamp = std::get_if<scene::LampDesc>(&l.light))
+      lamps += (lamp->mount == scene::Mount::vehicle ? v.vehicle_split : v.world_split) ? 1 : 0;
+  seabed_per_point = std::any_of(v.bands.begin(), v.bands.end(),
+                                 [](const solver::SolvedBand& b) { return !b.seabed_first.empty(); }) &&
+                     detail::seabed_nodes_per_column(cols, lamps) > 0;
+  const std::vector<double> none;
   for (int k = 0; k < nb; ++k) {
     const solver::SolvedBand& b = v.bands[k];
     if (b.skipped || b.seabed_diffuse.empty()) continue;
-    // The lamps' first scattering comes back per point (seabed_first_*).
-    if (!b.seabed_first.empty()) seabed_per_point = true;
+    const auto& first = seabed_per_point ? b.seabed_first : none;
+    const auto& first_vehicle = seabed_per_point ? b.seabed_first_vehicle : none;
     auto at = [](const std::vector<double>& a, std::size_t i) { return a.empty() ? 0.0 : a[i]; };
     for (std::size_t col = 0; col < cols; ++col) {
       const double veh = at(b.seabed_diffuse_vehicle, col);
-      seabed_fixed[col * s + k] = static_cast<float>(b.seabed_diffuse[col] - veh - at(b.seabed_first, col));
-      if (v.vehicle_split) seabed_vehicle[col * s + k] = static_cast<float>(veh - at(b.seabed_first_vehicle, col));
+      seabed_fixed[col * s + k] = static_cast<float>(b.seabed_diffuse[col] - veh - at(first, col));
+      if (v.vehicle_split) seabed_vehicle[col * s + k] = static_cast<float>(veh - at(first_vehicle, col));
     }
   }
 }

@@ -114,8 +114,8 @@ solver: {grid: [12, 12, 9], directions: S8, sh_order: 5}
      {-1.2, 1.0, 2.0}},
 };
 
-double scalar_irradiance(const solver::SolvedVolume& v, const Eigen::Vector3d& p, int band) {
-  return lightfield::LightField(v).probe(p, {}, 16).e_scalar[static_cast<std::size_t>(band)];
+double scalar_irradiance(const lightfield::LightField& f, const Eigen::Vector3d& p, int band) {
+  return f.probe(p, {}, 16).e_scalar[static_cast<std::size_t>(band)];
 }
 
 }  // namespace
@@ -132,8 +132,7 @@ TEST_P(DomValidation,
     solver::SolverSettings fine = coarse;
     for (int& n : fine.grid) n *= 2;
     fine.sn_order = coarse.sn_order + 4;
-    const auto v = solver::solve(s, coarse);
-    const auto vf = solver::solve(s, fine);
+    const lightfield::LightField v(solver::solve(s, coarse)), vf(solver::solve(s, fine));
     reference::ReferenceOptions o;
     o.paths = 100000;
     for (const Eigen::Vector3d& p : {c.a, c.b}) {
