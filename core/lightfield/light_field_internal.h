@@ -28,6 +28,7 @@
 
 #include "murk/core/lightfield/clearance.h"
 #include "murk/core/lightfield/light_field.h"
+#include "murk/core/optics/forward_peak.h"
 #include "murk/core/scene/boundaries.h"
 #include "murk/core/scene/geometry.h"
 #include "murk/core/scene/scene_desc.h"
@@ -42,6 +43,10 @@ namespace detail {
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr int kMaxStride = 96;       // BandVector's capacity, a multiple of 4
 inline constexpr int kPhaseEntries = 1024;  // per band and water kind
+// Scatterings in the forward peak the sun's veil spreads apart; the Poisson
+// tail beyond takes the last one's spread (2e-4 of the light past 8 when the
+// peak's optical depth f b D is 2).
+inline constexpr int kSunPeakScatterings = 8;
 inline constexpr int kMaxCoef = 625;        // SH order 24
 inline constexpr double kAttenuationStep =
     0.01;  // m; linear between entries: relative error (K' step)^2 / 8
@@ -222,7 +227,10 @@ struct LightField::Shared {
   // The world lamps' and (in the solve's frame, moved with the vehicle as
   // seabed_vehicle is) the vehicle lamps' first scattering on the seabed.
   detail::SeabedTable seabed_first_world, seabed_first_vehicle;
-  bool seabed_per_point = false;  // the solve kept the lamps' first scattering apart
+  // The solve kept the lamps' first scattering apart, and the field computes it
+  // on seabed_nodes x seabed_nodes nodes per column (seabed_first.cpp).
+  bool seabed_per_point = false;
+  int seabed_nodes = 0;
   std::vector<float> seabed_albedo;                 // [stride]
   // The exact phase functions, for the veil: [kind][entry][stride] over
   // x = ((1 - mu) / 2)^(1/4) in [0, 1], fine near the forward peak. Kind 0 is
@@ -239,6 +247,10 @@ struct LightField::Shared {
   // a blurred point scatters with, for the drawn share (LightField::LampImage).
   // Equal to `phase` without delta-M.
   std::vector<float> phase_no_peak;
+  // With sun_split: the base water's forward peak spread by n scatterings in
+  // it, f times optics::peak_convolutions, [n - 2][entry][stride] for
+  // n = 2..kSunPeakScatterings (sun_veil.cpp). Empty without delta-M.
+  std::vector<float> sun_peak;
   int kinds = 1, mineral_kind = -1;
   std::vector<std::uint8_t> voxel_kind;  // varying water
   std::vector<float> mineral;  // varying water with a plume: minerals' share of b, [voxel][stride]
@@ -268,6 +280,7 @@ struct LightField::Shared {
  private:
   void load_sources(const solver::SolvedVolume& v);
   void build_phase_tables(const solver::SolvedVolume& v);
+  void build_sun_peak(const std::vector<optics::DeltaMPeak>& peaks, const std::vector<double>& f);
 };
 
 // ---------------------------------------------------------------------------
@@ -405,23 +418,30 @@ inline void bilinear_axis(double c, int n, bool periodic, int& i0, int& i1, doub
   }
 }
 
+// Adds the bilinear value at lattice coordinate (u, v) (node centres at
+// integers) of table [nx * ny][stride]: wrapped across periodic sides, clamped
+// at open ones.
+inline void bilinear_add(const float* table, int nx, int ny, bool periodic_x, bool periodic_y, double u,
+                         double v, int stride, float* out) {
+  int i0, i1, j0, j1;
+  double fx, fy;
+  bilinear_axis(u, nx, periodic_x, i0, i1, fx);
+  bilinear_axis(v, ny, periodic_y, j0, j1, fy);
+  const float* a = table + (std::size_t(i0) + std::size_t(nx) * j0) * stride;
+  const float* b = table + (std::size_t(i1) + std::size_t(nx) * j0) * stride;
+  const float* c = table + (std::size_t(i0) + std::size_t(nx) * j1) * stride;
+  const float* d = table + (std::size_t(i1) + std::size_t(nx) * j1) * stride;
+  const auto wa = static_cast<float>((1 - fx) * (1 - fy)), wb = static_cast<float>(fx * (1 - fy)),
+             wc = static_cast<float>((1 - fx) * fy), wd = static_cast<float>(fx * fy);
+  for (int k = 0; k < stride; ++k) out[k] += wa * a[k] + wb * b[k] + wc * c[k] + wd * d[k];
+}
+
 inline void column_lookup(const LightField::Shared& s, const std::vector<float>& table,
                           const Vec3& q, float* out) {
   const solver::Grid& g = s.grid;
-  const double u = (q.x() - g.origin.x()) / g.voxel.x() - 0.5,
-               v = (q.y() - g.origin.y()) / g.voxel.y() - 0.5;
-  int i0, i1, j0, j1;
-  double fx, fy;
-  bilinear_axis(u, g.nx, s.bounds.periodic_x, i0, i1, fx);
-  bilinear_axis(v, g.ny, s.bounds.periodic_y, j0, j1, fy);
-  const int st = s.stride;
-  const float* a = table.data() + (std::size_t(i0) + std::size_t(g.nx) * j0) * st;
-  const float* b = table.data() + (std::size_t(i1) + std::size_t(g.nx) * j0) * st;
-  const float* c = table.data() + (std::size_t(i0) + std::size_t(g.nx) * j1) * st;
-  const float* d = table.data() + (std::size_t(i1) + std::size_t(g.nx) * j1) * st;
-  const auto wa = static_cast<float>((1 - fx) * (1 - fy)), wb = static_cast<float>(fx * (1 - fy)),
-             wc = static_cast<float>((1 - fx) * fy), wd = static_cast<float>(fx * fy);
-  for (int k = 0; k < st; ++k) out[k] += wa * a[k] + wb * b[k] + wc * c[k] + wd * d[k];
+  bilinear_add(table.data(), g.nx, g.ny, s.bounds.periodic_x, s.bounds.periodic_y,
+               (q.x() - g.origin.x()) / g.voxel.x() - 0.5, (q.y() - g.origin.y()) / g.voxel.y() - 0.5,
+               s.stride, out);
 }
 
 // Calls f(direction of travel, irradiance per band) for every light's direct

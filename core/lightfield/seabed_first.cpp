@@ -37,17 +37,8 @@ int seabed_nodes_per_column(std::size_t columns, int lamps) {
 
 void SeabedTable::add(const Vec3& q, float* out) const {
   if (e.empty()) return;
-  int i0, i1, j0, j1;
-  double fx, fy;
-  bilinear_axis((q.x() - origin.x()) / dx - 0.5, nx, periodic_x, i0, i1, fx);
-  bilinear_axis((q.y() - origin.y()) / dy - 0.5, ny, periodic_y, j0, j1, fy);
-  const float* a = e.data() + (std::size_t(i0) + std::size_t(nx) * j0) * stride;
-  const float* b = e.data() + (std::size_t(i1) + std::size_t(nx) * j0) * stride;
-  const float* c = e.data() + (std::size_t(i0) + std::size_t(nx) * j1) * stride;
-  const float* d = e.data() + (std::size_t(i1) + std::size_t(nx) * j1) * stride;
-  const auto wa = static_cast<float>((1 - fx) * (1 - fy)), wb = static_cast<float>(fx * (1 - fy)),
-             wc = static_cast<float>((1 - fx) * fy), wd = static_cast<float>(fx * fy);
-  for (int k = 0; k < stride; ++k) out[k] += wa * a[k] + wb * b[k] + wc * c[k] + wd * d[k];
+  bilinear_add(e.data(), nx, ny, periodic_x, periodic_y, (q.x() - origin.x()) / dx - 0.5,
+               (q.y() - origin.y()) / dy - 0.5, stride, out);
 }
 
 }  // namespace detail
@@ -55,9 +46,7 @@ void SeabedTable::add(const Vec3& q, float* out) const {
 void LightField::build_seabed_first(Shared& s) const {
   if (!s.seabed_per_point || !s.bounds.seabed || pose_->veil_lamps.empty()) return;
   const solver::Grid& g = s.grid;
-  const int per_column =
-      detail::seabed_nodes_per_column(g.columns(), static_cast<int>(pose_->veil_lamps.size()));
-  if (per_column == 0) return;
+  const int per_column = s.seabed_nodes;
   for (const int vehicle : {0, 1}) {
     const bool any = std::any_of(pose_->veil_lamps.begin(), pose_->veil_lamps.end(),
                                  [&](int l) { return pose_->lamps[std::size_t(l)].vehicle == (vehicle == 1); });

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "murk/core/base/parallel.h"
 #include "murk/core/lightfield/light_field_internal.h"
 #include "murk/core/optics/forward_peak.h"
 #include "murk/core/optics/phase_function.h"
@@ -134,9 +135,10 @@ void LightField::Shared::load_sources(const solver::SolvedVolume& v) {
   for (const auto& l : v.scene.lights)
     if (const auto* lamp = std::get_if<scene::LampDesc>(&l.light))
       lamps += (lamp->mount == scene::Mount::vehicle ? v.vehicle_split : v.world_split) ? 1 : 0;
-  seabed_per_point = std::any_of(v.bands.begin(), v.bands.end(),
-                                 [](const solver::SolvedBand& b) { return !b.seabed_first.empty(); }) &&
-                     detail::seabed_nodes_per_column(cols, lamps) > 0;
+  seabed_nodes = detail::seabed_nodes_per_column(cols, lamps);
+  seabed_per_point = seabed_nodes > 0 && std::any_of(v.bands.begin(), v.bands.end(), [](const solver::SolvedBand& b) {
+                       return !b.seabed_first.empty();
+                     });
   const std::vector<double> none;
   for (int k = 0; k < nb; ++k) {
     const solver::SolvedBand& b = v.bands[k];
@@ -150,6 +152,26 @@ void LightField::Shared::load_sources(const solver::SolvedVolume& v) {
       if (v.vehicle_split) seabed_vehicle[col * s + k] = static_cast<float>(veh - at(first_vehicle, col));
     }
   }
+}
+
+void LightField::Shared::build_sun_peak(const std::vector<optics::DeltaMPeak>& peaks, const std::vector<double>& f) {
+  if (std::none_of(f.begin(), f.end(), [](double x) { return x > 0.0; })) return;
+  std::vector<double> theta(kPhaseEntries);
+  for (int i = 0; i < kPhaseEntries; ++i) theta[std::size_t(i)] = entry_angle(i);
+  const int rows = detail::kSunPeakScatterings - 1;
+  sun_peak.assign(std::size_t(rows) * kPhaseEntries * stride, 0.0f);
+  base::parallel_rows(nb, 0, [&](int k, int) {
+    if (!(f[std::size_t(k)] > 0.0)) return;
+    const auto spread = optics::peak_convolutions(optics::forward_peak(peaks[std::size_t(k)]),
+                                                  detail::kSunPeakScatterings, theta);
+    // In the forward hemisphere only, as the peak itself: behind, light would
+    // have turned through several wide scatterings, off the beam's path that
+    // the spread assumes (sun_veil.cpp).
+    for (int n = 0; n < rows; ++n)
+      for (int i = 0; i < kPhaseEntries && theta[std::size_t(i)] < 0.5 * kPi; ++i)
+        sun_peak[(std::size_t(n) * kPhaseEntries + i) * stride + k] =
+            static_cast<float>(f[std::size_t(k)] * spread[std::size_t(n)][std::size_t(i)]);
+  });
 }
 
 void LightField::Shared::build_phase_tables(const solver::SolvedVolume& v) {
@@ -173,6 +195,7 @@ void LightField::Shared::build_phase_tables(const solver::SolvedVolume& v) {
   for (int kind = 0; kind < kinds; ++kind) {
     std::vector<std::vector<double>> chi;  // per band, l = 0..L, less the truncated share f
     std::vector<optics::DeltaMPeak> peaks;
+    std::vector<double> cut;  // f per band
     for (int k = 0; k < nb; ++k) {
       chi.push_back(kind_phase[kind][k].legendre_moments(order + 1));
       const double f = v.report.settings.delta_m
@@ -180,7 +203,9 @@ void LightField::Shared::build_phase_tables(const solver::SolvedVolume& v) {
                            : 0.0;
       for (double& moment : chi.back()) moment -= f;
       peaks.emplace_back(kind_phase[kind][k], order, f);
+      cut.push_back(f);
     }
+    if (kind == 0 && sun_split) build_sun_peak(peaks, cut);
     for (int i = 0; i < kPhaseEntries; ++i) {
       const double theta = entry_angle(i);
       legendre_polynomials(std::cos(theta), legendre);

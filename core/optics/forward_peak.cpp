@@ -10,6 +10,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr int kAngles = 3000;       // the distribution's grid: log-spaced through the peak
 constexpr double kSmallest = 1e-7;  // radians
+constexpr int kMaxMoment = 1024;    // the convolutions' series
+constexpr double kSmallMoment = 1e-6;  // m_l^2: where the series of n >= 2 has converged
 
 double legendre(int l, double x) {
   double p0 = 1.0, p1 = x;
@@ -63,6 +65,62 @@ ForwardPeak forward_peak(const DeltaMPeak& peak) {
   }
   if (total > 0.0)
     for (double& w : out.weight) w /= total;
+  return out;
+}
+
+std::vector<std::vector<double>> peak_convolutions(const ForwardPeak& peak, int n_max,
+                                                   std::span<const double> theta) {
+  const int rows = std::max(0, n_max - 1);
+  std::vector<std::vector<double>> out(std::size_t(rows), std::vector<double>(theta.size(), 0.0));
+  // m_l = sum over the bins of weight P_l(cos theta), all bins a degree at a time.
+  const std::size_t bins = peak.theta.size();
+  std::vector<double> m(kMaxMoment + 1, 0.0), x(bins), p0(bins, 1.0), p1(bins);
+  for (std::size_t i = 0; i < bins; ++i) {
+    x[i] = p1[i] = std::cos(peak.theta[i]);
+    m[0] += peak.weight[i];
+    m[1] += peak.weight[i] * p1[i];
+  }
+  if (!(m[0] > 0.0) || rows == 0) return out;
+  int l_max = 1;
+  for (int l = 2; l <= kMaxMoment && m[std::size_t(l) - 1] * m[std::size_t(l) - 1] > kSmallMoment; ++l) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < bins; ++i) {
+      const double p2 = ((2 * l - 1) * x[i] * p1[i] - (l - 1) * p0[i]) / l;
+      p0[i] = p1[i];
+      p1[i] = p2;
+      sum += peak.weight[i] * p2;
+    }
+    m[std::size_t(l)] = sum;
+    l_max = l;
+  }
+  // (2l + 1) / 4pi sigma_l m_l^n per row, with Lanczos's sigma_l where the
+  // series is cut before it converged.
+  const bool cut = l_max == kMaxMoment;
+  std::vector<double> coef(std::size_t(l_max + 1) * rows);
+  for (int l = 0; l <= l_max; ++l) {
+    const double u = kPi * l / (l_max + 1);
+    const double sigma = l == 0 || !cut ? 1.0 : std::sin(u) / u;
+    double power = m[std::size_t(l)];
+    for (int r = 0; r < rows; ++r) {
+      power *= m[std::size_t(l)];
+      coef[std::size_t(l) * rows + r] = (2 * l + 1) / (4 * kPi) * sigma * power;
+    }
+  }
+  // Every row's series at once, one Legendre recurrence per angle.
+  std::vector<double> sum(static_cast<std::size_t>(rows));
+  for (std::size_t j = 0; j < theta.size(); ++j) {
+    const double c = std::cos(theta[j]);
+    double a = 1.0, b = c;
+    for (int r = 0; r < rows; ++r) sum[std::size_t(r)] = coef[std::size_t(r)] + coef[std::size_t(rows + r)] * c;
+    for (int l = 2; l <= l_max; ++l) {
+      const double pl = ((2 * l - 1) * c * b - (l - 1) * a) / l;
+      a = b;
+      b = pl;
+      const double* cl = coef.data() + std::size_t(l) * rows;
+      for (int r = 0; r < rows; ++r) sum[std::size_t(r)] += cl[r] * pl;
+    }
+    for (int r = 0; r < rows; ++r) out[std::size_t(r)][j] = std::max(0.0, sum[std::size_t(r)]);
+  }
   return out;
 }
 

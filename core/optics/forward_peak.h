@@ -11,6 +11,7 @@
 // toward the back for a strongly forward p, and that is not light that goes
 // forward), scaled to hold f: the share K' lets through.
 
+#include <span>
 #include <vector>
 
 #include "murk/core/optics/phase_function.h"
@@ -45,5 +46,15 @@ struct ForwardPeak {
   std::vector<double> weight;  // per angle, summing to 1 (or all 0)
 };
 ForwardPeak forward_peak(const DeltaMPeak& peak);
+
+// Where light from a distant source scatters n times in the peak, its
+// directions spread as the peak convolved with itself n times on the sphere,
+// whose Legendre moments are the n-th powers of the peak's. At each angle
+// (radians), per steradian, each integrating to 1: row n - 2 for n = 2..n_max.
+// The series stops where the moments squared fall below 1e-6, or at l = 1024
+// with Lanczos factors against ringing (the spread of a twice-scattered peak
+// narrower than about 0.2 degrees is smoothed), and is clamped at 0.
+std::vector<std::vector<double>> peak_convolutions(const ForwardPeak& peak, int n_max,
+                                                   std::span<const double> theta);
 
 }  // namespace murk::optics

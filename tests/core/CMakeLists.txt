@@ -25,6 +25,7 @@ murk_unit_test(dom_validation_test dom_validation_test.cpp murk::reference murk:
 murk_unit_test(light_field_test light_field_test.cpp murk::lightfield murk::solver murk::reference)
 murk_unit_test(seabed_first_test seabed_first_test.cpp murk::lightfield murk::solver)
 murk_unit_test(lamp_veil_test lamp_veil_test.cpp murk::lightfield murk::solver murk::reference)
+murk_unit_test(sun_veil_test sun_veil_test.cpp murk::lightfield murk::solver murk::optics)
 murk_unit_test(surfaces_test surfaces_test.cpp murk::lightfield murk::solver)
 murk_unit_test(error_estimate_test error_estimate_test.cpp murk::lightfield murk::solver)
 murk_unit_test(camera_test camera_test.cpp murk::render)

@@ -68,3 +68,49 @@ TEST(ForwardPeak, IsANormalisedDistributionOfSmallTurns) {
   const ForwardPeak none = forward_peak(DeltaMPeak(PhaseFunction::henyey_greenstein(g), 1, 0.0));
   for (double w : none.weight) EXPECT_EQ(w, 0.0);
 }
+
+TEST(PeakConvolutions, OfHenyeyGreensteinAreHenyeyGreenstein) {
+  // HG g's Legendre moments are g^l, so HG g convolved with itself n times on
+  // the sphere is HG g^n: an exact answer for the series.
+  const double g = 0.7;
+  const PhaseFunction hg = PhaseFunction::henyey_greenstein(g);
+  ForwardPeak fp;  // HG 0.7 over the whole sphere, in bins as forward_peak makes them
+  const int bins = 6000;
+  for (int i = 0; i < bins; ++i) fp.theta.push_back(1e-6 * std::pow(kPi / 1e-6, double(i) / (bins - 1)));
+  for (std::size_t i = 0; i < fp.theta.size(); ++i) {
+    const double lo = i ? 0.5 * (fp.theta[i] + fp.theta[i - 1]) : 0.0;
+    const double hi = i + 1 < fp.theta.size() ? 0.5 * (fp.theta[i] + fp.theta[i + 1]) : kPi;
+    fp.weight.push_back(hg.eval_angle(fp.theta[i]) * 2 * kPi * (std::cos(lo) - std::cos(hi)));
+  }
+  const std::vector<double> angles{0.0, 0.1, 0.5, 1.0, 2.0, kPi};
+  const auto spread = peak_convolutions(fp, 3, angles);
+  ASSERT_EQ(spread.size(), 2u) << "rows for n = 2 and 3";
+  for (int n = 2; n <= 3; ++n) {
+    const PhaseFunction expected = PhaseFunction::henyey_greenstein(std::pow(g, n));
+    for (std::size_t j = 0; j < angles.size(); ++j)
+      // 1e-3: the bins' midpoint weights; the series itself has converged to 1e-6.
+      EXPECT_NEAR(spread[std::size_t(n) - 2][j] / expected.eval_angle(angles[j]), 1.0, 1e-3)
+          << "n " << n << " at " << angles[j] << " rad";
+  }
+}
+
+TEST(PeakConvolutions, SpreadANarrowPeakWiderAndKeepItsLight) {
+  // The cut peak of HG 0.95 at order 3: each scattering in it spreads the light
+  // further, so the value straight ahead falls with n while each spread still
+  // holds all of it (the series is cut at l = 1024, and clamped at 0).
+  const double g = 0.95;
+  const ForwardPeak fp = forward_peak(DeltaMPeak(PhaseFunction::henyey_greenstein(g), 3, std::pow(g, 4)));
+  std::vector<double> angles;
+  for (int i = 0; i <= 4000; ++i) angles.push_back(kPi * std::pow(double(i) / 4000, 2.0));
+  const auto spread = peak_convolutions(fp, 6, angles);
+  double previous = 1e300;
+  for (std::size_t r = 0; r < spread.size(); ++r) {
+    EXPECT_LT(spread[r][0], previous) << "n " << r + 2 << " straight ahead";
+    previous = spread[r][0];
+    double total = 0.0;
+    for (std::size_t j = 0; j + 1 < angles.size(); ++j)
+      total += 0.5 * (spread[r][j] + spread[r][j + 1]) * 2 * kPi * (std::cos(angles[j]) - std::cos(angles[j + 1]));
+    // 1 %: the trapezoid on this grid and the clamp.
+    EXPECT_NEAR(total, 1.0, 1e-2) << "n " << r + 2;
+  }
+}
