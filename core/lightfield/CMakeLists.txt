@@ -9,6 +9,7 @@ add_library(murk_lightfield
   sun_veil.cpp
   surfaces.cpp
   seabed_first.cpp
+  glow_occlusion.cpp
   probe.cpp
   error_estimate.cpp)
 add_library(murk::lightfield ALIAS murk_lightfield)

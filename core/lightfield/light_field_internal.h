@@ -116,6 +116,14 @@ struct SeabedTable {
   void add(const Vec3& q, float* out) const;
 };
 
+// Where a point lamp's single scattering reaches a point from: quantiles of
+// the angle from the lamp's direction, per optical distance to it
+// (glow_occlusion.cpp). Empty: frames shade that light as isotropic.
+struct GlowTable {
+  int rows = 0, quantiles = 0;
+  std::vector<float> gamma;  // [row][quantile], radians
+};
+
 // How many lattice nodes per column (along each axis) seabed_first.cpp
 // computes for `lamps` veiled lamps, or 0 when that would cost too much (the
 // columns then keep the lamps' first scattering).
@@ -231,6 +239,11 @@ struct LightField::Shared {
   // on seabed_nodes x seabed_nodes nodes per column (seabed_first.cpp).
   bool seabed_per_point = false;
   int seabed_nodes = 0;
+  detail::GlowTable glow;  // with seabed_per_point and objects
+  // Lamps are the only lights: the columns' diffuse light near an object, the
+  // lamps' higher orders, is shaded as their first scattering is
+  // (glow_occlusion.cpp).
+  bool glow_shades_all = false;
   std::vector<float> seabed_albedo;                 // [stride]
   // The exact phase functions, for the veil: [kind][entry][stride] over
   // x = ((1 - mu) / 2)^(1/4) in [0, 1], fine near the forward peak. Kind 0 is
@@ -503,6 +516,13 @@ void add_veil(const LightField::Shared& sh, const LightField::Pose& pose, const 
 
 // Adds the sun's first scattering along the ray in a volume with sun_split
 // (sun_veil.cpp); add_veil calls it for a query of every veil lamp.
+// glow_occlusion.cpp: the table, and what a surface at q with normal n
+// receives of the veiled lamps' first scattering, as a share of the seabed's
+// irradiance there, no object hiding it (on the seabed, 1 away from objects).
+GlowTable build_glow_table(const LightField::Shared& sh);
+float open_to_lamps(const LightField::Shared& s, const LightField::Pose& pose, const Vec3& q, const Vec3& n,
+                    bool on_object);
+
 void add_sun_veil(const LightField::Shared& sh, const LightField::Pose& pose, const Ray& ray, InScattered into,
                   VeilPhase phase);
 

@@ -108,6 +108,10 @@ LightField::Shared::Shared(const solver::SolvedVolume& v)
   solve_heading = heading_of(v.scene.vehicle);
   load_sources(v);
   build_phase_tables(v);
+  if (seabed_per_point && !objects.empty()) glow = detail::build_glow_table(*this);
+  glow_shades_all = !glow.gamma.empty() && std::all_of(v.scene.lights.begin(), v.scene.lights.end(), [](const scene::LightDesc& l) {
+                      return std::holds_alternative<scene::LampDesc>(l.light);
+                    });
 }
 
 void LightField::Shared::load_sources(const solver::SolvedVolume& v) {

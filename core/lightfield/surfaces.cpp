@@ -18,7 +18,8 @@ namespace {
 
 // Occlusion by the objects of a seabed point's diffuse light (a cable's
 // contact shadow): the cosine-weighted share of q's sky that no object blocks,
-// the diffuse radiance taken as isotropic. The solve's seabed irradiance is a
+// the diffuse radiance taken as isotropic (daylight; the lamps' light comes
+// from their side: glow_occlusion.cpp). The solve's seabed irradiance is a
 // column's mean, and objects are thinner than a voxel, so it has none of it.
 // An object at horizontal distance D at least, its top H above q, can block
 // only directions below elevation atan(H / D), which hold the share
@@ -52,10 +53,11 @@ float open_sky(const LightField::Shared& s, const Vec3& q) {
   return static_cast<float>(1.0 - band * blocked / kOcclusionRays);
 }
 
-// Radiance leaving a Lambertian surface point q with normal n; `open` the
-// share of its diffuse light the objects leave it.
+// Radiance leaving a Lambertian surface point q with normal n, which receives
+// `open_first` of the veiled lamps' first scattering per point and `open_rest`
+// of the columns' diffuse irradiance (shares of the seabed's irradiance there).
 void lambertian(const LightField::Shared& s, const LightField::Pose& pose, const Vec3& q,
-                const Vec3& n, const float* albedo, float* out, float open = 1.0f) {
+                const Vec3& n, const float* albedo, float* out, float open_rest, float open_first) {
   float e[kMaxStride], diffuse[kMaxStride];
   const int st = s.stride;
   for (int k = 0; k < st; ++k) e[k] = diffuse[k] = 0.0f;
@@ -63,16 +65,15 @@ void lambertian(const LightField::Shared& s, const LightField::Pose& pose, const
     const auto c = static_cast<float>(std::max(0.0, -d.dot(n)));
     for (int k = 0; k < st; ++k) e[k] += irr[k] * c;
   });
-  // Diffuse light from the solved seabed irradiance under q, the lamps' first
-  // scattering per point; a surface tilted away from the zenith sees its
-  // share (1 + n_z) / 2 of it.
+  // Diffuse light from the solved seabed irradiance under q, and the lamps'
+  // first scattering per point.
+  float first[kMaxStride];
+  for (int k = 0; k < st; ++k) first[k] = 0.0f;
   column_lookup(s, pose.seabed, q, diffuse);
-  s.seabed_first_world.add(q, diffuse);
-  s.seabed_first_vehicle.add(pose.moved ? pose.to_solve(s, q) : q, diffuse);
-  for (int k = 0; k < st; ++k) diffuse[k] = std::max(diffuse[k], 0.0f);
-  const auto sky = static_cast<float>(0.5 * (1.0 + n.z())) * open;
-  for (int k = 0; k < st; ++k)
-    out[k] = albedo[k] * static_cast<float>(1.0 / kPi) * (e[k] + sky * diffuse[k]);
+  s.seabed_first_world.add(q, first);
+  s.seabed_first_vehicle.add(pose.moved ? pose.to_solve(s, q) : q, first);
+  for (int k = 0; k < st; ++k) diffuse[k] = std::max(open_rest * diffuse[k] + open_first * first[k], 0.0f);
+  for (int k = 0; k < st; ++k) out[k] = albedo[k] * static_cast<float>(1.0 / kPi) * (e[k] + diffuse[k]);
 }
 
 }  // namespace
@@ -111,7 +112,10 @@ void LightField::end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, 
       float albedo[kMaxStride] = {};
       const auto& a = s.objects.albedo(std::size_t(stop.object));
       for (int k = 0; k < s.nb; ++k) albedo[k] = s.visible[k] * static_cast<float>(a[k]);
-      lambertian(s, *pose_, stop.point, stop.normal, albedo, out.data());
+      const float first = detail::open_to_lamps(s, *pose_, stop.point, stop.normal, true);
+      // A surface tilted away from the zenith sees the share (1 + n_z) / 2 of isotropic light.
+      const float rest = s.glow_shades_all ? first : static_cast<float>(0.5 * (1.0 + stop.normal.z()));
+      lambertian(s, *pose_, stop.point, stop.normal, albedo, out.data(), rest, first);
       return;
     }
     case RayEnd::seabed: {
@@ -127,7 +131,9 @@ void LightField::end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, 
         normal = Vec3(-hx, -hy, 1.0).normalized();
         q.z() += std::max(0.0, height);
       }
-      lambertian(s, *pose_, q, normal, s.seabed_albedo.data(), out.data(), detail::open_sky(s, q));
+      const float first = detail::open_to_lamps(s, *pose_, q, normal, false);
+      const float rest = s.glow_shades_all ? first : static_cast<float>(0.5 * (1.0 + normal.z())) * detail::open_sky(s, q);
+      lambertian(s, *pose_, q, normal, s.seabed_albedo.data(), out.data(), rest, first);
       return;
     }
     case RayEnd::top: {

@@ -93,9 +93,9 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "277f6154f6183406"},   {"paper_clear_ocean", "913c22d73c391aae"},
-      {"paper_coastal", "66063c605c037dee"}, {"shallow_sun", "20421dcde834fb1d"},
-      {"turbid_plume", "e55aa0d2498d8b9f"},
+      {"auv_survey", "277f6154f6183406"},   {"paper_clear_ocean", "794dc2ee8ecf9317"},
+      {"paper_coastal", "2a8f7af09ee3c524"}, {"shallow_sun", "20421dcde834fb1d"},
+      {"turbid_plume", "dd904723e003f388"},
   };
   for (const auto& [name, want] : pinned)
     EXPECT_EQ(frame_hash(name), want) << name << ": the frame's bytes changed; if that is meant, re-pin and say why";

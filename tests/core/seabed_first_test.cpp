@@ -46,6 +46,11 @@ double column_mean(const solver::SolvedVolume& v, const Eigen::Vector3d& q) {
          fx * fy * at(i + 1, j + 1);
 }
 
+solver::SolvedVolume solve_yaml(const std::string& yaml) {
+  const scene::SceneDesc s = scene::load_scene_string(yaml);
+  return solver::solve(s, solver::resolve_settings(s));
+}
+
 }  // namespace
 
 TEST(SeabedFirst, FramesLightTheSeabedAsProbesMeasureIt) {
@@ -62,8 +67,7 @@ seabed: {albedo: 0.5}
 lights: [{type: spot, position: [0.1, 0.1, 3], direction: [0, 0, -1], inner_deg: 10, outer_deg: 15, power_w: 50}]
 solver: {grid: [8, 8, 4], directions: S8, sh_order: 5}
 )";
-  const scene::SceneDesc s = scene::load_scene_string(yaml);
-  const solver::SolvedVolume v = solver::solve(s, solver::resolve_settings(s));
+  const solver::SolvedVolume v = solve_yaml(yaml);
   ASSERT_TRUE(v.world_split);
   ASSERT_FALSE(v.bands[0].seabed_first.empty());
   const lightfield::LightField f(v);
@@ -75,5 +79,33 @@ solver: {grid: [8, 8, 4], directions: S8, sh_order: 5}
     // quadrature); the columns alone were 0.45 to 1.5 times the probe here.
     EXPECT_NEAR(d.frame / d.probe, 1.0, 0.08) << "at " << x << " m from the spot's axis: frame " << d.frame
                                               << ", probe " << d.probe << ", columns " << columns;
+  }
+}
+
+TEST(SeabedFirst, ACablesShadowHidesTheLampsGlowAsProbesMeasureIt) {
+  // A point lamp 1 m to one side of a cable, in water that scatters little
+  // (albedo 0.09: the seabed's diffuse light is almost all the lamp's first
+  // scattering). Where the cable shades the seabed from the lamp it also hides
+  // the glow around the lamp, where most of that light comes from; on its lit
+  // side it hides little. Probes march each direction of a set pointed at the
+  // lamp, blocked by the cable: the frame must agree. (Taken as isotropic, as
+  // for daylight, the frame was 1.7-3.7 times the probe in the shadow.)
+  const std::string yaml = R"(
+spectrum: {bands: [500]}
+domain: {size: [4, 4, 2], origin: [-2, -2, 0], bottom: seabed}
+water: {absorption: 1.0, scattering: 0.1, phase: {type: henyey_greenstein, g: 0.3}}
+seabed: {albedo: 0.5}
+objects:
+  - {type: cable, points: [[-2, 0, 0.05], [2, 0, 0.05]], radius: 0.05, albedo: 0.05}
+lights: [{type: point, position: [0.1, 1.0, 0.8], power_w: 50}]
+solver: {grid: [16, 16, 8], directions: S8, sh_order: 3}
+)";
+  const lightfield::LightField f(solve_yaml(yaml));
+  for (const double y : {-0.08, -0.11, -0.14, -0.3, 0.1, 0.2}) {
+    const Diffuse d = seabed_diffuse(f, {0.3, y, 0.0}, 0.5);
+    // 10 %: the frame draws 32 rays toward the lamp's glow from a table of
+    // its spread (no attenuation across the cable's own shadow in the water),
+    // the probe its own quadrature.
+    EXPECT_NEAR(d.frame / d.probe, 1.0, 0.1) << "at y = " << y << ": frame " << d.frame << ", probe " << d.probe;
   }
 }
