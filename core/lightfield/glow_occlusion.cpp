@@ -34,7 +34,6 @@ constexpr int kTauRows = 48;       // tau = c R, spaced as tau = row^2 / 100 (0 
 constexpr int kGammaSteps = 128;   // the density's grid over [0, pi]
 constexpr int kPsiSteps = 256;
 constexpr int kLampOcclusionRays = 32;  // one per quantile
-constexpr double kMinOcclusion = 0.01;  // as open_sky: below this bound q is taken as open
 
 double tau_of_row(int row) { return row * row / 100.0; }
 
@@ -69,8 +68,9 @@ GlowTable build_glow_table(const LightField::Shared& sh) {
   GlowTable t;
   t.rows = kTauRows;
   t.quantiles = kLampOcclusionRays;
+  t.band = (sh.nb - 1) / 2;  // a middle one
   t.gamma.assign(std::size_t(kTauRows) * kLampOcclusionRays, 0.0f);
-  const int k = (sh.nb - 1) / 2;  // a middle band
+  const int k = t.band;
   base::parallel_rows(kTauRows, 0, [&](int row, int) {
     std::vector<double> cdf(kGammaSteps + 1, 0.0);
     const double tau = tau_of_row(row);
@@ -96,14 +96,8 @@ float open_to_lamps(const LightField::Shared& s, const LightField::Pose& pose, c
   const double h = s.clearance.top - q.z();
   const auto isotropic = static_cast<float>(0.5 * (1.0 + n.z()));  // a tilted surface's share of the sky
   if (pose.veil_lamps.empty() || s.glow.gamma.empty()) return isotropic;
-  if (!on_object) {
-    if (!(h > 0.0)) return isotropic;
-    const double d = s.clearance.horizontal(q);
-    if (h * h / (h * h + d * d) < kMinOcclusion) return isotropic;
-  }
-  const double turn = std::abs(std::sin(q.x() * 12.9898 + q.y() * 78.233) * 43758.5453);
-  const double spin = turn - std::floor(turn);
-  const int k = (s.nb - 1) / 2;  // the band the table was made for
+  if (!on_object && occlusion_band(s, q) < kMinOcclusion) return isotropic;
+  const double spin = occlusion_spin(q);
   double open = 0.0, weights = 0.0;
   for (const int li : pose.veil_lamps) {
     const Lamp& lamp = pose.lamps[std::size_t(li)];
@@ -113,18 +107,15 @@ float open_to_lamps(const LightField::Shared& s, const LightField::Pose& pose, c
     const Vec3 l = to / r;
     const double w = lamp.falloff(-l.dot(lamp.axis)) / (r * r);
     if (!(w > 0.0)) continue;
-    const double tau = double(s.c[std::size_t(k)]) * r;  // the base water's c (cell 0)
+    const double tau = double(s.c[std::size_t(s.glow.band)]) * r;  // the base water's c (cell 0)
     const int row = std::min(static_cast<int>(std::lround(std::sqrt(100.0 * tau))), s.glow.rows - 1);
     const float* gammas = s.glow.gamma.data() + std::size_t(row) * s.glow.quantiles;
     const Vec3 a = std::abs(l.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     const Vec3 e1 = l.cross(a).normalized(), e2 = l.cross(e1);
     double lit = 0.0, all = 0.0;
     for (int i = 0; i < kLampOcclusionRays; ++i) {
-      // One per quantile of gamma; the azimuth is i's base-2 radical inverse.
-      double inverse = 0.0, bit = 0.5;
-      for (unsigned b = static_cast<unsigned>(i); b; b >>= 1, bit *= 0.5)
-        if (b & 1u) inverse += bit;
-      const double gamma = double(gammas[i]), phi = 2.0 * kPi * (inverse + spin);
+      // One per quantile of gamma, at the Hammersley azimuths.
+      const double gamma = double(gammas[i]), phi = 2.0 * kPi * (radical_inverse(static_cast<unsigned>(i)) + spin);
       const Vec3 u = std::cos(gamma) * l + std::sin(gamma) * (std::cos(phi) * e1 + std::sin(phi) * e2);
       if (!(u.z() > 1e-6)) continue;
       all += u.z();

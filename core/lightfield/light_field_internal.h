@@ -121,6 +121,7 @@ struct SeabedTable {
 // (glow_occlusion.cpp). Empty: frames shade that light as isotropic.
 struct GlowTable {
   int rows = 0, quantiles = 0;
+  int band = 0;  // the band whose phase function and c it was made with
   std::vector<float> gamma;  // [row][quantile], radians
 };
 
@@ -447,6 +448,33 @@ inline void bilinear_add(const float* table, int nx, int ny, bool periodic_x, bo
   const auto wa = static_cast<float>((1 - fx) * (1 - fy)), wb = static_cast<float>(fx * (1 - fy)),
              wc = static_cast<float>((1 - fx) * fy), wd = static_cast<float>(fx * fy);
   for (int k = 0; k < stride; ++k) out[k] += wa * a[k] + wb * b[k] + wc * c[k] + wd * d[k];
+}
+
+// Occlusion rays beside objects (surfaces.cpp, glow_occlusion.cpp). An object
+// at horizontal distance D at least, its top H above q, can block only
+// directions below elevation atan(H / D): the share H^2 / (H^2 + D^2) of the
+// cosine-weighted sky, 0 when q is above every object; below kMinOcclusion q
+// is taken as open. Their azimuths are a Hammersley set (i's base-2 radical
+// inverse) turned by a hash of q: no pattern across pixels, the same every frame.
+inline constexpr double kMinOcclusion = 0.01;
+
+inline double occlusion_band(const LightField::Shared& s, const Vec3& q) {
+  const double h = s.clearance.top - q.z();
+  if (!(h > 0.0)) return 0.0;
+  const double d = s.clearance.horizontal(q);
+  return h * h / (h * h + d * d);
+}
+
+inline double occlusion_spin(const Vec3& q) {
+  const double turn = std::abs(std::sin(q.x() * 12.9898 + q.y() * 78.233) * 43758.5453);
+  return turn - std::floor(turn);
+}
+
+inline double radical_inverse(unsigned i) {
+  double inverse = 0.0, bit = 0.5;
+  for (; i; i >>= 1, bit *= 0.5)
+    if (i & 1u) inverse += bit;
+  return inverse;
 }
 
 inline void column_lookup(const LightField::Shared& s, const std::vector<float>& table,

@@ -21,32 +21,21 @@ namespace {
 // the diffuse radiance taken as isotropic (daylight; the lamps' light comes
 // from their side: glow_occlusion.cpp). The solve's seabed irradiance is a
 // column's mean, and objects are thinner than a voxel, so it has none of it.
-// An object at horizontal distance D at least, its top H above q, can block
-// only directions below elevation atan(H / D), which hold the share
-// H^2 / (H^2 + D^2) of the cosine-weighted hemisphere: only those are traced,
-// on a Hammersley set turned by a hash of q (no pattern across pixels, the
-// same every frame), each up to where it rises above the objects' top.
-constexpr double kMinOcclusion = 0.01;  // below this bound a point is taken as open
+// Only the directions objects can block are traced (occlusion_band), each up
+// to where it rises above the objects' top.
 constexpr int kOcclusionRays = 16;
 
 float open_sky(const LightField::Shared& s, const Vec3& q) {
-  const double h = s.clearance.top - q.z();
-  if (!(h > 0.0)) return 1.0f;
-  const double d = s.clearance.horizontal(q);
-  const double band = h * h / (h * h + d * d);  // cos^2 of the band's top zenith angle
+  const double band = occlusion_band(s, q);  // cos^2 of the band's top zenith angle
   if (band < kMinOcclusion) return 1.0f;
-  const double turn = std::abs(std::sin(q.x() * 12.9898 + q.y() * 78.233) * 43758.5453);
-  const double spin = turn - std::floor(turn);
+  const double h = s.clearance.top - q.z(), spin = occlusion_spin(q);
   int blocked = 0;
   for (int i = 0; i < kOcclusionRays; ++i) {
     // sin^2 of the zenith angle is uniform under cosine weighting; the azimuth
     // is i's base-2 radical inverse.
     const double s2 = 1.0 - band + band * (i + 0.5) / kOcclusionRays;
     const double sin_t = std::sqrt(s2), cos_t = std::sqrt(std::max(0.0, 1.0 - s2));
-    double inverse = 0.0, bit = 0.5;
-    for (unsigned k = static_cast<unsigned>(i); k; k >>= 1, bit *= 0.5)
-      if (k & 1u) inverse += bit;
-    const double phi = 2.0 * kPi * (inverse + spin);
+    const double phi = 2.0 * kPi * (radical_inverse(static_cast<unsigned>(i)) + spin);
     const Vec3 u(sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t);
     if (s.objects.intersect(q, u, 1e-6, h / std::max(cos_t, 1e-3))) ++blocked;
   }
