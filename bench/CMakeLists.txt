@@ -69,6 +69,18 @@ endif()
 
 # The Jerlov presets' K_d solved against Solonenko & Mobley's HydroLight and
 # Jerlov's tables (docs/water.md).
+# Where a point's radiance comes from, against the reference (docs/validation.md).
+add_executable(radiance_at radiance_at.cpp)
+target_link_libraries(radiance_at PRIVATE murk::lightfield murk::solver murk::reference murk::warnings)
+if(MURK_BUILD_TESTS)
+  # The lamp box's E_d is within 5 % at `default` (measured +2.5 %; the reference's
+  # standard error at 20 000 paths is about 0.5 %). Its E_u is not checked: it
+  # carries the sweep's transport bias (+18 %, docs/validation.md).
+  add_test(NAME bench.radiance_at_lamp_box
+           COMMAND radiance_at --scene ${CMAKE_SOURCE_DIR}/bench/validation/lamp_box_isotropic.yaml
+                   --point 15.336,21.13,1.15 --paths 20000 --check 0.05)
+endif()
+
 add_executable(water_closure water_closure.cpp)
 target_link_libraries(water_closure PRIVATE murk::lightfield murk::solver murk::warnings)
 if(MURK_BUILD_TESTS)
