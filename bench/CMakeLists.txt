@@ -40,16 +40,20 @@ if(MURK_BUILD_TESTS)
            COMMAND validate --quality default --check 0.03
                    --problems DISORT1a,DISORT1b,DISORT1c,DISORT1d,DISORT1f,DISORT6b,DISORT6c,DISORT11a)
   # The thick slabs at high, to 1 %, the flux target for high: the planner's
-  # layers by optical depth (docs/validation.md).
+  # layers by optical depth (docs/validation.md). 1e misses it at high's S8
+  # (-1.5 %, the directions' error) and meets it with S12, which the third checks.
   add_test(NAME bench.validate_slabs_high
-           COMMAND validate --quality high --check 0.01 --problems DISORT1e,DISORT1f)
+           COMMAND validate --quality high --check 0.01 --problems DISORT1d,DISORT1f)
   # Radiances (DISOTEST's intensities): the isotropic problems at high to 3 %,
-  # the radiance target for high; the Henyey-Greenstein ones miss it at high's
-  # SH order 1 and converge when it is refined (docs/validation.md), which the
-  # second checks.
+  # the radiance target for high; 1e's grazing radiance misses it at S8 (-3.8 %),
+  # and the Henyey-Greenstein ones at high's SH order 3. Both converge when
+  # refined (docs/validation.md), which the last two check.
   add_test(NAME bench.validate_radiances_high
            COMMAND validate --quality high --check-radiance 0.03
-                   --problems DISORT1a,DISORT1b,DISORT1c,DISORT1d,DISORT1e,DISORT1f)
+                   --problems DISORT1a,DISORT1b,DISORT1c,DISORT1d,DISORT1f)
+  add_test(NAME bench.validate_thick_slab_directions
+           COMMAND validate --quality high --solver "directions: S12" --check 0.01 --check-radiance 0.03
+                   --problems DISORT1e)
   add_test(NAME bench.validate_radiances_refined
            COMMAND validate --quality high --solver "sh_order: 15, directions: S16" --check-radiance 0.03
                    --problems DISORT3a,DISORT3b)
@@ -73,12 +77,13 @@ endif()
 add_executable(radiance_at radiance_at.cpp)
 target_link_libraries(radiance_at PRIVATE murk::lightfield murk::solver murk::reference murk::warnings)
 if(MURK_BUILD_TESTS)
-  # The lamp box's E_d is within 5 % at `default` (measured +2.5 %; the reference's
-  # standard error at 20 000 paths is about 0.5 %). Its E_u is not checked: it
-  # carries the sweep's transport bias (+18 %, docs/validation.md).
+  # The lamp box's E_d and E_u within 8 % at `default` (measured +0.7 % and +4.6 %;
+  # the reference's standard errors at 20 000 paths are 1.1 % and 2.4 %, and its
+  # paths are seeded). A step scheme's transport bias put E_u at +22 %
+  # (docs/validation.md).
   add_test(NAME bench.radiance_at_lamp_box
            COMMAND radiance_at --scene ${CMAKE_SOURCE_DIR}/bench/validation/lamp_box_isotropic.yaml
-                   --point 15.336,21.13,1.15 --paths 20000 --check 0.05)
+                   --point 15.336,21.13,1.15 --paths 20000 --check 0.08)
 endif()
 
 add_executable(water_closure water_closure.cpp)

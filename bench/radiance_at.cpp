@@ -8,7 +8,7 @@
 // reflections, so the orders can be told apart (docs/validation.md).
 //   radiance_at --scene FILE --point X,Y,Z [--band K] [--paths N]
 //               [--max-depth D] [--solver "KEY: VALUE, ..."] [--check TOL]
-// --check TOL: exit 1 unless murk's E_d at the point is within TOL (relative)
+// --check TOL: exit 1 unless murk's E_d and E_u at the point are within TOL (relative)
 // of the reference's.
 // Directions: the zenith and nadir, and 30-degree steps from them in the xz
 // and yz planes, each the direction the light arrives from. A direction that
@@ -112,9 +112,9 @@ int main(int argc, char** argv) {
     const auto k = static_cast<std::size_t>(band);
     std::printf("# %s at (%.3f, %.3f, %.3f), %.0f nm, reference max depth %d\n", o.scene.c_str(), o.point.x(),
                 o.point.y(), o.point.z(), s.wavelengths[band], o.max_depth);
-    std::printf("E_d murk %.5g reference %.5g (%.3f); E_u murk %.5g reference %.5g (%.3f)\n", probe.e_down[k],
-                ref.e_down.mean[k], probe.e_down[k] / ref.e_down.mean[k], probe.e_up[k], ref.e_up.mean[k],
-                probe.e_up[k] / ref.e_up.mean[k]);
+    std::printf("E_d murk %.5g reference %.5g ± %.2g (%.3f); E_u murk %.5g reference %.5g ± %.2g (%.3f)\n",
+                probe.e_down[k], ref.e_down.mean[k], ref.e_down.stderr_[k], probe.e_down[k] / ref.e_down.mean[k],
+                probe.e_up[k], ref.e_up.mean[k], ref.e_up.stderr_[k], probe.e_up[k] / ref.e_up.mean[k]);
     std::printf("%-22s %11s %11s %11s %11s %11s %9s %7s %9s\n", "from", "murk", "stored", "first", "surface",
                 "reference", "s.e.", "ratio", "stored/ms");
     std::vector<float> stored(std::size_t(field.band_stride())), first(stored.size()), t(stored.size()),
@@ -137,8 +137,10 @@ int main(int argc, char** argv) {
                   r > 0 ? total / r : 0.0, left > 0 ? st / left : 0.0);
     }
     const double e_d = std::abs(probe.e_down[k] / ref.e_down.mean[k] - 1.0);
-    if (o.check > 0.0 && !(e_d <= o.check)) {
-      std::fprintf(stderr, "radiance_at: E_d is %.1f %% off, above the %.1f %% allowed\n", 100.0 * e_d, 100.0 * o.check);
+    const double e_u = std::abs(probe.e_up[k] / ref.e_up.mean[k] - 1.0);
+    if (o.check > 0.0 && !(e_d <= o.check && e_u <= o.check)) {
+      std::fprintf(stderr, "radiance_at: E_d is %.1f %% and E_u %.1f %% off; %.1f %% is allowed\n", 100.0 * e_d,
+                   100.0 * e_u, 100.0 * o.check);
       return 1;
     }
     return 0;

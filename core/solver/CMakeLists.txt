@@ -3,6 +3,7 @@ add_library(murk_solver
   spherical_harmonics.cpp
   medium.cpp
   direct_light.cpp
+  voxel_closure.cpp
   sweep.cpp
   solver.cpp
   band_solver.cpp

@@ -36,17 +36,38 @@ void unflatten(const Eigen::VectorXd& f, TransportState& x) {
   for (float& v : x.y_in) v = static_cast<float>(f[i++]);
 }
 
+// The decay ratio of the changes in the sweeps before they reached `floor`: over
+// the decade from 100 to 10 times it, or 0 when the changes never spanned it.
+double clean_decay(const std::vector<double>& changes, double floor) {
+  int from = -1, to = -1;
+  for (int i = 0; i < static_cast<int>(changes.size()); ++i) {
+    if (from < 0 && changes[i] <= 100.0 * floor) from = i;
+    if (to < 0 && changes[i] <= 10.0 * floor) to = i;
+  }
+  if (from < 0 || to <= from) return 0.0;
+  return std::pow(changes[to] / changes[from], 1.0 / (to - from));
+}
+
 }  // namespace
 
 // The error left after order n is about the last change over (1 - rho), rho
-// the observed decay ratio.
+// the observed decay ratio. Single precision leaves a floor under the change
+// (a sweep of a converged state returns it to within a few ulps), where the
+// observed ratio tends to 1 and that estimate stops falling. So when no sweep
+// has set a new smallest change for kStall sweeps, far below the first ones,
+// the iteration stops: the
+// error is then the smallest change over (1 - rho) with the rho seen while the
+// changes were still falling cleanly.
 void source_iteration(const Transport& t, double scale, TransportState& x, IterationScratch& scratch,
                       BandReport& rep) {
+  constexpr int kStall = 10;
   TransportState& next = scratch.next;
   TransportState& diff = scratch.diff;
   next.resize(t.setup);
   diff.resize(t.setup);
-  double last_change = 0.0;
+  double last_change = 0.0, min_change = HUGE_VAL, max_change = 0.0;
+  int since_min = 0;
+  std::vector<double> changes;
   const auto t0 = Clock::now();
   for (int n = 0; n < t.max_orders; ++n) {
     t.check_cancel();
@@ -55,8 +76,19 @@ void source_iteration(const Transport& t, double scale, TransportState& x, Itera
     diff.assign_difference(next, x);
     const double change = diff.power(t.setup) / scale;
     const double rho = last_change > 0.0 ? std::clamp(change / last_change, 0.0, 0.999) : 0.5;
-    const double error = change / (1.0 - rho);
+    double error = change / (1.0 - rho);
     last_change = change;
+    changes.push_back(change);
+    since_min = change < min_change ? 0 : since_min + 1;
+    min_change = std::min(min_change, change);
+    max_change = std::max(max_change, change);
+    // Only far below where the changes started: early sweeps can rise for a
+    // while (light building up around periodic sides) without being a floor.
+    const bool stalled = since_min >= kStall && min_change < 1e-4 * max_change;
+    if (stalled) {
+      const double clean = std::min(clean_decay(changes, min_change), 0.999);
+      error = clean > 0.0 ? min_change / (1.0 - clean) : HUGE_VAL;
+    }
     std::swap(x, next);
     ++rep.sweeps;
     rep.residuals.push_back(error);
@@ -64,14 +96,11 @@ void source_iteration(const Transport& t, double scale, TransportState& x, Itera
     const double remaining =
         error > t.tolerance && rho > 0.0 && rho < 1.0 ? std::log(t.tolerance / error) / std::log(rho) : 0.0;
     t.progress(rep.sweeps, error, remaining, per_sweep);
-    if (n >= 1 && error < t.tolerance) {
+    if ((n >= 1 && error < t.tolerance) || change == 0.0) {
       rep.converged = true;
       return;
     }
-    if (change == 0.0) {
-      rep.converged = true;
-      return;
-    }
+    if (stalled) return;
   }
 }
 

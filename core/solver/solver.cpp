@@ -46,7 +46,7 @@ double max_extinction(const scene::SceneDesc& scene, const Grid& g, int sh_order
 
 // The grid: the preset's count along the longest axis (the others in
 // proportion), refined on each axis until no voxel is optically deeper than
-// the target, within the preset's voxel budget. The step scheme's error grows
+// the target, within the preset's voxel budget. The sweep's error grows
 // with a voxel's optical depth (docs/validation.md), whatever the domain's size.
 void plan_grid(const scene::SceneDesc& scene, const scene::QualityPreset& preset, SolverSettings& s) {
   const Eigen::Vector3d size = scene.domain.size();

@@ -13,13 +13,6 @@ namespace murk::solver {
 namespace {
 constexpr double kSqrt4Pi = 3.5449077018110318;  // sqrt(4 pi)
 
-// (1 - e^-t) / t and (t - 1 + e^-t) / t^2, stable for every t >= 0.
-inline double q_of(double t) { return t > 1e-7 ? -std::expm1(-t) / t : 1.0 - 0.5 * t; }
-inline double r_of(double t) {
-  if (t < 1e-3) return 0.5 - t / 6.0 + t * t / 24.0 - t * t * t / 120.0;
-  return (t + std::expm1(-t)) / (t * t);
-}
-
 int l_of(int c) { return static_cast<int>(std::sqrt(static_cast<double>(c))); }
 }  // namespace
 
@@ -67,6 +60,12 @@ SweepSetup make_sweep_setup(const Grid& g, const scene::Boundaries& b, const Qua
         s.surface_reflectance[d] =
             optics::fresnel_reflectance(q.ordinates[d].omega.z(), b.water_index, 1.0);
   s.seabed_albedo = seabed_albedo;
+  const auto [lo, hi] = std::minmax_element(m.sigma_t.begin(), m.sigma_t.end());
+  s.closure.reserve(static_cast<std::size_t>(nd));
+  for (const auto& o : q.ordinates)
+    s.closure.emplace_back(std::array<double, 3>{std::abs(o.omega.x()) / g.voxel.x(), std::abs(o.omega.y()) / g.voxel.y(),
+                                                 std::abs(o.omega.z()) / g.voxel.z()},
+                           *lo, *hi);
   s.hemisphere = 0.0;
   for (const auto& o : q.ordinates)
     if (o.omega.z() > 0.0) s.hemisphere += o.weight * o.omega.z();
@@ -144,7 +143,6 @@ double TransportState::power(const SweepSetup& s) const {
 
 namespace {
 
-// One ordinate through the grid. Uniform media take K' once (no per-voxel exp).
 // What one thread's ordinates add up to; the rest of SweepResult is written per
 // ordinate, in disjoint places.
 struct Tally {
@@ -157,6 +155,7 @@ struct Faces {
   std::vector<float> x, y, z;
 };
 
+// One ordinate through the grid. A homogeneous water takes its closure once.
 template <bool Uniform>
 void sweep_ordinate(const SweepSetup& s, const TransportState& x, int d, SweepResult& out, Faces& faces,
                     Tally& tally) {
@@ -167,11 +166,6 @@ void sweep_ordinate(const SweepSetup& s, const TransportState& x, int d, SweepRe
   const Grid& g = *s.grid;
   const BandMedium& m = *s.medium;
   const auto& o = s.quad->ordinates[d];
-  const double ax = std::abs(o.omega.x()) / g.voxel.x(), ay = std::abs(o.omega.y()) / g.voxel.y(),
-               az = std::abs(o.omega.z()) / g.voxel.z();
-  const double inv_a = 1.0 / (ax + ay + az);
-  const float wx = static_cast<float>(ax * inv_a), wy = static_cast<float>(ay * inv_a), wz = static_cast<float>(az * inv_a);
-  const double ell = inv_a;
   const bool up = o.omega.z() > 0.0;
   const int nx = g.nx, ny = g.ny, nz = g.nz;
   const std::size_t cols = g.columns();
@@ -187,14 +181,10 @@ void sweep_ordinate(const SweepSetup& s, const TransportState& x, int d, SweepRe
     std::copy_n(x.top_in.begin() + std::ptrdiff_t(d) * cols, cols, fz.begin());
   }
 
-  float q_u = 0.0f, r_u = 0.0f, e_u = 0.0f;
-  if constexpr (Uniform) {
-    const double t = m.sigma_t[0] * ell;
-    q_u = static_cast<float>(q_of(t));
-    r_u = static_cast<float>(r_of(t));
-    e_u = static_cast<float>(std::exp(-t));
-  }
-  const float fell = static_cast<float>(ell);
+  const ClosureTable& closure = s.closure[static_cast<std::size_t>(d)];
+  // Locals, so that the compiler need not reload them after each face write.
+  const ClosureEntry cw = closure.single();
+  const float inv_u = Uniform ? 1.0f / (static_cast<float>(m.sigma_t[0]) + cw.k_sum) : 0.0f;
   // Both matrices are voxels x ordinates: one ordinate's column is contiguous.
   const float* src = out.source_at.data() + std::ptrdiff_t(d) * out.source_at.rows();
   float* mean = out.mean_radiance.data() + std::ptrdiff_t(d) * out.mean_radiance.rows();
@@ -209,25 +199,24 @@ void sweep_ordinate(const SweepSetup& s, const TransportState& x, int d, SweepRe
         const std::size_t v = g.index(i, j, k);
         float& fyr = fy[std::size_t(i) + std::size_t(nx) * k];
         float& fzr = fz[std::size_t(i) + std::size_t(nx) * j];
-        const float lin = wx * fxr + wy * fyr + wz * fzr;
         const float gsrc = src[v];
-        float q, r, e;
+        float l;
         if constexpr (Uniform) {
-          q = q_u;
-          r = r_u;
-          e = e_u;
+          l = (gsrc + cw.k[0] * fxr + cw.k[1] * fyr + cw.k[2] * fzr) * inv_u;
+          fxr += (l - fxr) * cw.inv_theta[0];
+          fyr += (l - fyr) * cw.inv_theta[1];
+          fzr += (l - fzr) * cw.inv_theta[2];
         } else {
-          const double t = m.sigma_t[v] * ell;
-          q = static_cast<float>(q_of(t));
-          r = static_cast<float>(r_of(t));
-          e = static_cast<float>(std::exp(-t));
+          const float sig = static_cast<float>(m.sigma_t[v]);
+          const ClosureEntry w = closure.at(sig);
+          l = (gsrc + w.k[0] * fxr + w.k[1] * fyr + w.k[2] * fzr) / (sig + w.k_sum);
+          fxr += (l - fxr) * w.inv_theta[0];
+          fyr += (l - fyr) * w.inv_theta[1];
+          fzr += (l - fzr) * w.inv_theta[2];
         }
-        const float lout = lin * e + gsrc * fell * q;
-        const float lavg = lin * q + gsrc * fell * r;
-        mean[v] = lavg;
-        if constexpr (Uniform) abs_sum += double(lavg);
-        else abs_sum += m.sigma_a[v] * double(lavg);
-        fxr = fyr = fzr = lout;
+        mean[v] = l;
+        if constexpr (Uniform) abs_sum += double(l);
+        else abs_sum += m.sigma_a[v] * double(l);
       }
     }
   }

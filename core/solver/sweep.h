@@ -3,10 +3,9 @@
 // scattering that turns its result into the next order's sources. Together they
 // are the operator T of source iteration x <- b + T x.
 //
-// Inside a voxel the radiance along the mean chord l = 1 / (|mu_x|/dx + |mu_y|/dy
-// + |mu_z|/dz) obeys L_out = L_in e^{-K l} + (G/K)(1 - e^{-K l}), with L_in the
-// projected-area-weighted mean of the inflow faces. That makes each voxel's
-// balance exact: inflow + source = outflow + collisions.
+// Each voxel's balance is exact (inflow + source = outflow + collisions); the
+// closure that completes it is a positive weighted diamond difference
+// (voxel_closure.h).
 
 #include <Eigen/Core>
 #include <vector>
@@ -15,6 +14,7 @@
 #include "murk/core/solver/grid.h"
 #include "murk/core/solver/medium.h"
 #include "murk/core/solver/quadrature.h"
+#include "murk/core/solver/voxel_closure.h"
 
 namespace murk::solver {
 
@@ -30,6 +30,7 @@ struct SweepSetup {
   std::vector<int> mirror;  // the ordinate reflected in z
   std::vector<double> surface_reflectance;  // per ordinate going up: Fresnel at the top (0 when open)
   std::vector<double> seabed_albedo;        // per column (empty without a seabed)
+  std::vector<ClosureTable> closure;        // per ordinate, over the band's sigma_t
   // sum of w |mu_z| over the upward ordinates: pi for an exact quadrature. A
   // Lambertian surface of exitance M sends radiance M / this, so that the
   // quadrature carries exactly M.

@@ -93,9 +93,9 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "277f6154f6183406"},   {"paper_clear_ocean", "794dc2ee8ecf9317"},
-      {"paper_coastal", "2a8f7af09ee3c524"}, {"shallow_sun", "20421dcde834fb1d"},
-      {"turbid_plume", "dd904723e003f388"},
+      {"auv_survey", "ed8ca3f983373383"},   {"paper_clear_ocean", "87d943f6ee430de6"},
+      {"paper_coastal", "aef41610325c3439"}, {"shallow_sun", "2d6aa814a65ab5e2"},
+      {"turbid_plume", "5da8cba8aac38222"},
   };
   for (const auto& [name, want] : pinned)
     EXPECT_EQ(frame_hash(name), want) << name << ": the frame's bytes changed; if that is meant, re-pin and say why";

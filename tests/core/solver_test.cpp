@@ -383,6 +383,48 @@ solver: {grid: [1, 1, 40], directions: S8, sh_order: 3, max_orders: 5000}
   expect_balanced(fast, 2e-4, "albedo 0.99 slab, gmres");
 }
 
+TEST(Solver, PeriodicSidesConvergeAtTheWatersRate) {
+  // Albedo 0.17 between periodic sides: each sweep scatters or hands over the
+  // light once, so the changes fall fast. Plain diamond difference hands an
+  // error on a grazing axis on with weight near -1, undamped, and took 45 times
+  // the sweeps here (voxel_closure.h).
+  const SolvedVolume v = solve_yaml(R"(
+domain: {size: [13.2, 19.5, 6.3], lateral: periodic, bottom: seabed}
+water: {absorption: 0.166, scattering: 0.0336, phase: {type: henyey_greenstein, g: 0.8}}
+seabed: {albedo: 0.2}
+lights: [{type: point, position: [6, 9, 3.5], power_w: 100}]
+spectrum: {bands: [500]}
+solver: {grid: [11, 16, 5], directions: S4, sh_order: 3, max_orders: 1000}
+)",
+                                    1e-4, solver::Acceleration::none);
+  const auto& b = v.report.bands[0];
+  EXPECT_TRUE(b.converged);
+  EXPECT_LE(b.sweeps, 20) << "measured 8 with the positive closure, 358 with plain diamond difference";
+  expect_balanced(v, 1e-4, "periodic, albedo 0.17");
+}
+
+TEST(Solver, SourceIterationStopsAtSinglePrecisionsFloor) {
+  // Clear water between periodic sides converges slowly, and a tolerance of
+  // 1e-9 is below what single precision resolves: the iteration stops when the
+  // changes stop falling, says it did not converge, and keeps the balance.
+  const SolvedVolume v = solve_yaml(R"(
+domain: {size: [8, 2, 8], lateral: periodic, bottom: seabed}
+water: {absorption: 0.02, scattering: 0.04, phase: {type: henyey_greenstein, g: 0.1}}
+seabed: {albedo: 0.1}
+lights: [{type: point, position: [4, 1.4, 4], power_w: 100}]
+spectrum: {bands: [500]}
+solver: {grid: [16, 4, 16], directions: S8, sh_order: 1, max_orders: 3000}
+)",
+                                    1e-9, solver::Acceleration::none);
+  const auto& b = v.report.bands[0];
+  EXPECT_FALSE(b.converged) << "1e-9 is below single precision's floor";
+  EXPECT_LT(b.sweeps, 1000) << "the floor was found (" << b.sweeps << " sweeps)";
+  ASSERT_FALSE(b.residuals.empty());
+  EXPECT_TRUE(std::isfinite(b.residuals.back()));
+  EXPECT_LT(b.residuals.back(), 1e-4) << "the state is as converged as float allows";
+  expect_balanced(v, 1e-4, "clear periodic water");
+}
+
 TEST(Solver, ExtremesStayFinite) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"albedo 1 - 1e-6",
