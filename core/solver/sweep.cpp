@@ -185,6 +185,10 @@ void sweep_ordinate(const SweepSetup& s, const TransportState& x, int d, SweepRe
   // Locals, so that the compiler need not reload them after each face write.
   const ClosureEntry cw = closure.single();
   const float inv_u = Uniform ? 1.0f / (static_cast<float>(m.sigma_t[0]) + cw.k_sum) : 0.0f;
+  // Along a row the x face is the loop-carried value, so its update is kept to
+  // one multiply-add: with a = (S + k_y f_y + k_z f_z) / D, the mean is
+  // a + (k_x / D) f_x and the outflow (1/theta_x) a + self_x f_x.
+  const float kx_u = cw.k[0] * inv_u, self_u = cw.inv_theta[0] * kx_u - cw.carry[0];
   // Both matrices are voxels x ordinates: one ordinate's column is contiguous.
   const float* src = out.source_at.data() + std::ptrdiff_t(d) * out.source_at.rows();
   float* mean = out.mean_radiance.data() + std::ptrdiff_t(d) * out.mean_radiance.rows();
@@ -193,7 +197,8 @@ void sweep_ordinate(const SweepSetup& s, const TransportState& x, int d, SweepRe
     const int k = up ? kk : nz - 1 - kk;
     for (int jj = 0; jj < ny; ++jj) {
       const int j = o.omega.y() > 0.0 ? jj : ny - 1 - jj;
-      float& fxr = fx[std::size_t(j) + std::size_t(ny) * k];
+      float& fx_row = fx[std::size_t(j) + std::size_t(ny) * k];
+      float fxr = fx_row;  // in a register along the row
       for (int ii = 0; ii < nx; ++ii) {
         const int i = o.omega.x() > 0.0 ? ii : nx - 1 - ii;
         const std::size_t v = g.index(i, j, k);
@@ -202,15 +207,19 @@ void sweep_ordinate(const SweepSetup& s, const TransportState& x, int d, SweepRe
         const float gsrc = src[v];
         float l;
         if constexpr (Uniform) {
-          l = (gsrc + cw.k[0] * fxr + cw.k[1] * fyr + cw.k[2] * fzr) * inv_u;
-          fxr += (l - fxr) * cw.inv_theta[0];
+          const float a = (gsrc + cw.k[1] * fyr + cw.k[2] * fzr) * inv_u;
+          l = a + kx_u * fxr;
+          fxr = self_u * fxr + cw.inv_theta[0] * a;
           fyr += (l - fyr) * cw.inv_theta[1];
           fzr += (l - fzr) * cw.inv_theta[2];
         } else {
           const float sig = static_cast<float>(m.sigma_t[v]);
-          const ClosureEntry w = closure.at(sig);
-          l = (gsrc + w.k[0] * fxr + w.k[1] * fyr + w.k[2] * fzr) / (sig + w.k_sum);
-          fxr += (l - fxr) * w.inv_theta[0];
+          const ClosureEntry& w = closure.at(sig);
+          const float inv = 1.0f / (sig + w.k_sum);
+          const float a = (gsrc + w.k[1] * fyr + w.k[2] * fzr) * inv;
+          const float kx = w.k[0] * inv;
+          l = a + kx * fxr;
+          fxr = (w.inv_theta[0] * kx - w.carry[0]) * fxr + w.inv_theta[0] * a;
           fyr += (l - fyr) * w.inv_theta[1];
           fzr += (l - fzr) * w.inv_theta[2];
         }
@@ -218,6 +227,7 @@ void sweep_ordinate(const SweepSetup& s, const TransportState& x, int d, SweepRe
         if constexpr (Uniform) abs_sum += double(l);
         else abs_sum += m.sigma_a[v] * double(l);
       }
+      fx_row = fxr;
     }
   }
   absorbed += (Uniform ? m.sigma_a[0] : 1.0) * abs_sum * g.volume() * o.weight;

@@ -93,9 +93,9 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "ed8ca3f983373383"},   {"paper_clear_ocean", "87d943f6ee430de6"},
-      {"paper_coastal", "aef41610325c3439"}, {"shallow_sun", "2d6aa814a65ab5e2"},
-      {"turbid_plume", "5da8cba8aac38222"},
+      {"auv_survey", "5096992dee7004d1"},   {"paper_clear_ocean", "f0e4f5d071c73220"},
+      {"paper_coastal", "c9c829f7af5e77c8"}, {"shallow_sun", "0061c6f66115a339"},
+      {"turbid_plume", "a787857c3af63f52"},
   };
   for (const auto& [name, want] : pinned)
     EXPECT_EQ(frame_hash(name), want) << name << ": the frame's bytes changed; if that is meant, re-pin and say why";
