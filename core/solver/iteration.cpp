@@ -37,14 +37,16 @@ void unflatten(const Eigen::VectorXd& f, TransportState& x) {
 }
 
 // The decay ratio of the changes in the sweeps before they reached `floor`: over
-// the decade from 100 to 10 times it, or 0 when the changes never spanned it.
+// the decade from 100 to 10 times it, or the one sweep that crossed it; 0 when
+// there is no earlier sweep to compare with.
 double clean_decay(const std::vector<double>& changes, double floor) {
   int from = -1, to = -1;
   for (int i = 0; i < static_cast<int>(changes.size()); ++i) {
     if (from < 0 && changes[i] <= 100.0 * floor) from = i;
     if (to < 0 && changes[i] <= 10.0 * floor) to = i;
   }
-  if (from < 0 || to <= from) return 0.0;
+  if (to < 1) return 0.0;
+  if (to == from) return changes[to] / changes[to - 1];
   return std::pow(changes[to] / changes[from], 1.0 / (to - from));
 }
 
@@ -55,9 +57,8 @@ double clean_decay(const std::vector<double>& changes, double floor) {
 // (a sweep of a converged state returns it to within a few ulps), where the
 // observed ratio tends to 1 and that estimate stops falling. So when no sweep
 // has set a new smallest change for kStall sweeps, far below the first ones,
-// the iteration stops: the
-// error is then the smallest change over (1 - rho) with the rho seen while the
-// changes were still falling cleanly.
+// the iteration stops: the error is then the smallest change over (1 - rho),
+// with the rho seen while the changes were still falling cleanly.
 void source_iteration(const Transport& t, double scale, TransportState& x, IterationScratch& scratch,
                       BandReport& rep) {
   constexpr int kStall = 10;
