@@ -37,7 +37,9 @@ struct ClosureEntry {
   float k[3];         // c_a / theta_a
   float k_sum;        // k_x + k_y + k_z
   float inv_theta[3]; // 1 / theta_a
-  float carry[3];     // 1 / theta_a - 1
+  // 1 / theta_a - 1, rounded from double: near theta = 1 it is small, and
+  // taking it from the float inv_theta would lose its digits.
+  float carry[3];
 };
 
 // An ordinate's closures over the band's range of sigma_t. The weights only
