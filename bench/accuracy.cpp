@@ -5,8 +5,9 @@
 // corrected for the reference's own noise.
 //   accuracy [--seeds FIRST-LAST] [--quality fast,default,high] [--solver "KEY: VALUE, ..."]
 //            [--reference-seconds S | --reference-paths N] [--probe-paths N] [--out DIR]
-//            [--check FRAME,IRRADIANCE] [--print]
+//            [--check FRAME,IRRADIANCE] [--print] [--keep-noisy]
 // --print: the seeds' scene texts (to reproduce one with murk solve / reference).
+// --keep-noisy: also measure the scenes left out for a noisy frame reference, into the CSV only.
 // MURK_ACCURACY_PIXELS=1 prints each lattice pixel's DOM / reference ratio (where a frame errs),
 // then the cable's pixels;
 // MURK_ACCURACY_WINDOW=x0,y0,x1,y1,step takes the reference at that window's pixels instead (not
@@ -62,6 +63,10 @@ struct Options {
   // A reference noisier than this (relative standard error of its frame) does
   // not judge the DOM: its scene is listed and left out of the figures.
   double max_reference_stderr = 0.05;
+  // --keep-noisy: measure the scenes whose frame reference is too noisy too, and
+  // write them to the CSV (with their reference_stderr) but not to the summary:
+  // their seabed and probe references are sharp (high albedo, say).
+  bool keep_noisy = false;
 };
 
 constexpr int kReferenceBand = 1;  // 500 nm, the middle of the scene's three bands
@@ -253,6 +258,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--reference-paths" && v) o.reference_paths = std::atoi(argv[++i]);
     else if (a == "--out" && v) o.out_dir = argv[++i];
     else if (a == "--print") o.print_scenes = true;
+    else if (a == "--keep-noisy") o.keep_noisy = true;
     else if (a == "--check" && v) {
       const auto l = split(argv[++i]);
       o.check_frame = std::stod(l.at(0));
@@ -293,6 +299,7 @@ int run(const Options& o) {
   std::filesystem::create_directories(o.out_dir + "/cache");
   std::vector<Row> rows;
   std::vector<std::uint64_t> left_out;
+  std::vector<Row> noisy_rows;  // --keep-noisy: in the CSV, not the summary
   bool failed = false;
   for (std::uint64_t seed = o.first; seed <= o.last; ++seed) {
     const bench::RandomScene rs = bench::random_scene(seed, "default");
@@ -304,36 +311,38 @@ int run(const Options& o) {
     const bench::Reference ref = make_reference(rs, base, o);
     std::fprintf(stderr, "seed %llu: %s; reference s.e. %.3f\n", static_cast<unsigned long long>(seed),
                  rs.summary.c_str(), ref.frame.relative_stderr());
-    if (ref.frame.relative_stderr() > o.max_reference_stderr) {
+    const bool noisy = ref.frame.relative_stderr() > o.max_reference_stderr;
+    if (noisy) {
       std::fprintf(stderr, "  left out: the reference's relative standard error is above %.2f\n",
                    o.max_reference_stderr);
       left_out.push_back(seed);
-      continue;
+      if (!o.keep_noisy) continue;
     }
     for (const auto& q : o.qualities) {
       const Row r = measure(rs, q, ref, base, o);
       std::fprintf(stderr, "  %-8s %-28s solve %7.2f s  render %6.2f s  frame %6.3f (raw %6.3f)  seabed %6.3f  probe %6.3f\n",
                    q.c_str(), r.settings.c_str(), r.solve_s, r.render_s, r.err.frame, r.err.frame_raw, r.err.seabed, r.err.probe);
-      if (o.check_frame > 0 && (r.err.frame > o.check_frame || r.err.seabed > o.check_irradiance ||
+      if (!noisy && o.check_frame > 0 && (r.err.frame > o.check_frame || r.err.seabed > o.check_irradiance ||
                                 r.err.probe > o.check_irradiance)) {
         std::fprintf(stderr, "  FAIL: seed %llu at %s above the limits (frame %.3f, irradiance %.3f)\n",
                      static_cast<unsigned long long>(seed), q.c_str(), o.check_frame, o.check_irradiance);
         failed = true;
       }
-      rows.push_back(r);
+      (noisy ? noisy_rows : rows).push_back(r);
     }
   }
   std::ofstream csv(o.out_dir + "/accuracy.csv");
   csv << "seed,quality,settings,solve_s,render_s,frame_error,frame_error_raw,frame_bias,seabed_error,probe_error,probe_error_raw,"
          "reference_stderr,estimate_grid_seabed,estimate_grid_water,estimate_directions_seabed,estimate_directions_water,"
          "local_grid_seabed,local_grid_water,local_directions_seabed,local_directions_water,scene\n";
-  for (const auto& r : rows)
-    csv << r.seed << ',' << r.quality << ',' << r.settings << ',' << r.solve_s << ',' << r.render_s << ',' << r.err.frame << ','
-        << r.err.frame_raw << ',' << r.err.frame_bias << ',' << r.err.seabed << ',' << r.err.probe << ','
-        << r.err.probe_raw << ',' << r.reference_stderr << ',' << r.estimate.grid_seabed << ',' << r.estimate.grid_water << ','
-        << r.estimate.directions_seabed << ',' << r.estimate.directions_water << ',' << r.local.grid_seabed << ','
-        << r.local.grid_water << ',' << r.local.directions_seabed << ',' << r.local.directions_water << ",\""
-        << r.summary << "\"\n";
+  for (const std::vector<Row>* set : {&rows, &noisy_rows})
+    for (const auto& r : *set)
+      csv << r.seed << ',' << r.quality << ',' << r.settings << ',' << r.solve_s << ',' << r.render_s << ','
+          << r.err.frame << ',' << r.err.frame_raw << ',' << r.err.frame_bias << ',' << r.err.seabed << ','
+          << r.err.probe << ',' << r.err.probe_raw << ',' << r.reference_stderr << ',' << r.estimate.grid_seabed << ','
+          << r.estimate.grid_water << ',' << r.estimate.directions_seabed << ',' << r.estimate.directions_water << ','
+          << r.local.grid_seabed << ',' << r.local.grid_water << ',' << r.local.directions_seabed << ','
+          << r.local.directions_water << ",\"" << r.summary << "\"\n";
   if (o.print_scenes) return 0;
   std::ofstream md(o.out_dir + "/accuracy.md");
   for (std::ostream* out : {static_cast<std::ostream*>(&md), static_cast<std::ostream*>(&std::cout)}) {

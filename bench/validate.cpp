@@ -263,7 +263,13 @@ int main(int argc, char** argv) {
   for (const Problem& p : problems) {
     if (!only.empty() && std::find(only.begin(), only.end(), p.id) == only.end()) continue;
     for (const auto& q : qualities) {
-      const auto r = run(p, q, overrides);
+      std::vector<Result> r;
+      try {
+        r = run(p, q, overrides);
+      } catch (const scene::SceneError& e) {  // a --solver override the scene reader refused
+        std::cerr << "validate: " << e.report() << "\n";
+        return 2;
+      }
       results.insert(results.end(), r.begin(), r.end());
       std::cerr << p.id << " " << q << ": " << fmt(r.front().seconds, "%.2f") << " s, grid " << r.front().grid[0]
                 << "x" << r.front().grid[1] << "x" << r.front().grid[2] << "\n";

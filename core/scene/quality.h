@@ -17,6 +17,15 @@ struct QualityPreset {
   double max_voxels = 2.5e5;
   int sn_order = 8;         // level-symmetric S_N
   int sh_order = 1;
+  // Where the water's single-scattering albedo reaches `diffuse_albedo`, a
+  // photon scatters 1 / (1 - albedo) times on average, and what a frame or a
+  // probe sees is mostly multiply scattered light, whose angular detail the
+  // directions and the SH order carry (single scattering is exact along rays).
+  // The solve then uses at least these (docs/validation.md, the multiple
+  // scattering rule). Above 1: never.
+  double diffuse_albedo = 2.0;
+  int diffuse_sn_order = 8;
+  int diffuse_sh_order = 3;
   double tolerance = 1e-4;
   int max_orders = 1000;
   // The frames (docs/renderer.md): how finely a frame samples the water's

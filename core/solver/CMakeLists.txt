@@ -6,6 +6,7 @@ add_library(murk_solver
   voxel_closure.cpp
   sweep.cpp
   solver.cpp
+  planner.cpp
   band_solver.cpp
   iteration.cpp
   volume_file.cpp)

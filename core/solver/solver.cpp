@@ -13,6 +13,7 @@
 #include "murk/core/scene/quality.h"
 #include "murk/core/solver/band_solver.h"
 #include "murk/core/solver/direct_light.h"
+#include "murk/core/solver/planner.h"
 #include "murk/core/solver/spherical_harmonics.h"
 #include "murk/core/solver/sweep.h"
 #include "murk/core/spectral/sensor.h"
@@ -32,82 +33,6 @@ std::string fmt(double v, int precision = 3) {
   return os.str();
 }
 }  // namespace
-
-namespace {
-
-// The largest delta-M scaled extinction K' of the scene's water over its
-// bands, on a grid (depth layers and plumes vary by voxel).
-double max_extinction(const scene::SceneDesc& scene, const Grid& g, int sh_order, bool delta_m) {
-  double k = 0.0;
-  for (const auto& m : build_media(scene, g, {sh_order, delta_m}))
-    for (double v : m.sigma_t) k = std::max(k, v);
-  return k;
-}
-
-// The grid: the preset's count along the longest axis (the others in
-// proportion), refined on each axis until no voxel is optically deeper than
-// the target, within the preset's voxel budget. The sweep's error grows
-// with a voxel's optical depth (docs/validation.md), whatever the domain's size.
-void plan_grid(const scene::SceneDesc& scene, const scene::QualityPreset& preset, SolverSettings& s) {
-  const Eigen::Vector3d size = scene.domain.size();
-  std::array<int, 3> base{};
-  for (int a = 0; a < 3; ++a)
-    base[a] = std::max(1, static_cast<int>(std::lround(preset.grid_long_axis * size[a] / size.maxCoeff())));
-  Grid g;
-  g.nx = base[0], g.ny = base[1], g.nz = base[2];
-  g.origin = scene.domain.min;
-  g.voxel = size.cwiseQuotient(Eigen::Vector3d(g.nx, g.ny, g.nz));
-  s.extinction_max = max_extinction(scene, g, s.sh_order, s.delta_m);
-  s.voxel_optical_depth_target = scene.solver.voxel_optical_depth.value_or(preset.voxel_optical_depth);
-  // A periodic slab with nothing in it that varies sideways (no lamp, object,
-  // plume or ripples) has light that varies only with depth: its sides need no
-  // refinement.
-  s.laterally_uniform = scene.domain.lateral == scene::LateralBoundary::periodic && scene.objects.empty() &&
-                    !scene.plume && !(scene.seabed && scene.seabed->heightfield) &&
-                    std::none_of(scene.lights.begin(), scene.lights.end(), [](const scene::LightDesc& l) {
-                      return std::holds_alternative<scene::LampDesc>(l.light);
-                    });
-  std::array<double, 3> want{};
-  double product = 1.0;
-  for (int a = 0; a < 3; ++a) {
-    const bool refine = a == 2 || !s.laterally_uniform;
-    want[a] = refine ? std::max<double>(base[a], std::ceil(size[a] * s.extinction_max / s.voxel_optical_depth_target))
-                     : base[a];
-    product *= want[a];
-  }
-  const double shrink = product > preset.max_voxels ? std::cbrt(preset.max_voxels / product) : 1.0;
-  s.grid_budget_bound = shrink < 1.0;
-  for (int a = 0; a < 3; ++a)
-    s.grid[a] = std::clamp(static_cast<int>(std::max<double>(base[a], std::floor(want[a] * shrink))), 1, 1024);
-}
-
-}  // namespace
-
-SolverSettings resolve_settings(const scene::SceneDesc& scene) {
-  SolverSettings s;
-  const auto& sv = scene.solver;
-  const scene::QualityPreset& preset = scene::quality_preset(sv.quality);
-  s.sn_order = preset.sn_order;
-  s.sh_order = preset.sh_order;
-  s.tolerance = preset.tolerance;
-  s.max_orders = preset.max_orders;
-  if (sv.sh_order) s.sh_order = *sv.sh_order;
-  if (sv.delta_m) s.delta_m = *sv.delta_m;
-  plan_grid(scene, preset, s);
-  if (sv.grid) s.grid = *sv.grid;
-  const Eigen::Vector3d size = scene.domain.size();
-  for (int a = 0; a < 3; ++a)
-    if (a == 2 || !s.laterally_uniform)
-      s.voxel_optical_depth = std::max(s.voxel_optical_depth, s.extinction_max * size[a] / s.grid[a]);
-  if (sv.quadrature) s.quadrature = *sv.quadrature;
-  if (sv.sn_order) s.sn_order = *sv.sn_order;
-  if (sv.polar) s.polar = *sv.polar;
-  if (sv.azimuthal) s.azimuthal = *sv.azimuthal;
-  if (sv.tolerance) s.tolerance = *sv.tolerance;
-  if (sv.max_orders) s.max_orders = *sv.max_orders;
-  if (sv.veil_cells) s.veil_cells = *sv.veil_cells;
-  return s;
-}
 
 Quadrature make_quadrature(const SolverSettings& s) {
   return s.quadrature == scene::QuadratureKind::level_symmetric ? level_symmetric(s.sn_order)
@@ -347,21 +272,6 @@ void set_up(Context& ctx, const scene::SceneDesc& scene, const SolverSettings& s
   report.media_seconds = seconds_since(t_phase);
 }
 
-// Why the grid is what it is (plan_grid).
-void report_grid(const SolverSettings& s, SolveReport& report) {
-  std::ostringstream why;
-  why.precision(3);
-  why << "the water's largest K' is " << s.extinction_max << " 1/m; voxels at most " << s.voxel_optical_depth_target
-      << " optical depths deep";
-  std::ostringstream effect;
-  effect.precision(3);
-  effect << "the deepest voxel is " << s.voxel_optical_depth << " optical depths";
-  if (s.grid_budget_bound)
-    effect << ": the preset's voxel budget stopped the grid short of the target, so the error may exceed the "
-              "preset's (set solver.grid or a higher quality)";
-  report.decisions.push_back({"grid", why.str(), effect.str()});
-}
-
 bool is_vehicle_lamp(const scene::LightDesc& l) {
   const auto* lamp = std::get_if<scene::LampDesc>(&l.light);
   return lamp && lamp->mount == scene::Mount::vehicle;
@@ -559,7 +469,7 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const SolverSettings& setti
   ctx.control = &control;
   ctx.t0 = t0;
   set_up(ctx, scene, settings, report);
-  report_grid(ctx.settings, report);
+  report_plan(ctx.settings, scene.solver, ctx.quad.name, report);
   decide_splits(ctx, scene, vol, report);
   load_light_sets(ctx, scene, vol, report);
   plan(ctx, report);

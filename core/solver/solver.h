@@ -37,6 +37,11 @@ struct SolverSettings {
   // the preset's voxel budget stopped it short.
   double extinction_max = 0.0, voxel_optical_depth_target = 0.0, voxel_optical_depth = 0.0;
   bool grid_budget_bound = false;
+  // What set the directions and the SH order: the water's largest
+  // single-scattering albedo (unscaled, any band and voxel), and whether it
+  // reached the preset's `diffuse_albedo` (resolve_settings).
+  double albedo_max = 0.0;
+  bool diffuse = false;
   bool laterally_uniform = false;  // a periodic slab: only depth is refined
   // Solve the vehicle lamps' light apart from the other lights, so that frames
   // can move it with the vehicle (docs/renderer.md). Costs a second solve per
