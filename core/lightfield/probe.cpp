@@ -26,7 +26,8 @@ ProbeResult LightField::probe(const Eigen::Vector3d& p,
   r.point = p;
   for (auto* v : {&r.e_down, &r.e_up, &r.e_scalar, &r.direct_down, &r.direct_up, &r.direct_scalar})
     v->assign(static_cast<std::size_t>(nb), 0.0);
-  const solver::Quadrature q = solver::product_set(polar, 2 * polar);
+  // Planar irradiances are half-range integrals: Gauss on each hemisphere.
+  const solver::Quadrature q = solver::half_range_product_set(polar, 2 * polar);
   float l[kMaxStride];
   auto add = [&](const Vec3& omega, double weight) {
     for (int k = 0; k < nb; ++k) {

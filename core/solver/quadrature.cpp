@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
 #include <stdexcept>
 
 #include "murk/core/optics/phase_function.h"
@@ -10,22 +12,24 @@
 namespace murk::solver {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-}
 
-Quadrature product_set(int polar, int azimuthal) {
+constexpr double kPi = std::numbers::pi;
+
+void check_counts(int polar, int azimuthal) {
   if (polar < 2 || polar % 2)
     throw std::invalid_argument("product set: polar count must be even and >= 2, got " +
                                 std::to_string(polar));
   if (azimuthal < 4 || azimuthal % 4)
     throw std::invalid_argument("product set: azimuthal count must be a multiple of 4, got " +
                                 std::to_string(azimuthal));
-  std::vector<double> mu, w;
-  optics::gauss_legendre(polar, mu, w);
+}
+
+// Polar nodes mu (with weights) times equally spaced azimuths.
+Quadrature product(const std::vector<double>& mu, const std::vector<double>& w, int azimuthal, std::string name) {
   Quadrature q;
-  q.name = "product " + std::to_string(polar) + "x" + std::to_string(azimuthal);
+  q.name = std::move(name);
   const double dphi = 2.0 * kPi / azimuthal;
-  for (int i = 0; i < polar; ++i) {
+  for (std::size_t i = 0; i < mu.size(); ++i) {
     const double s = std::sqrt(std::max(0.0, 1.0 - mu[i] * mu[i]));
     for (int j = 0; j < azimuthal; ++j) {
       const double phi = (j + 0.5) * dphi;
@@ -34,6 +38,28 @@ Quadrature product_set(int polar, int azimuthal) {
     }
   }
   return q;
+}
+
+}  // namespace
+
+Quadrature product_set(int polar, int azimuthal) {
+  check_counts(polar, azimuthal);
+  std::vector<double> mu, w;
+  optics::gauss_legendre(polar, mu, w);
+  return product(mu, w, azimuthal, "product " + std::to_string(polar) + "x" + std::to_string(azimuthal));
+}
+
+Quadrature half_range_product_set(int polar, int azimuthal) {
+  check_counts(polar, azimuthal);
+  std::vector<double> x, wx;
+  optics::gauss_legendre(polar / 2, x, wx);
+  std::vector<double> mu, w;
+  for (int side : {-1, 1})
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      mu.push_back(side * 0.5 * (x[i] + 1.0));
+      w.push_back(0.5 * wx[i]);
+    }
+  return product(mu, w, azimuthal, "half-range product " + std::to_string(polar) + "x" + std::to_string(azimuthal));
 }
 
 Quadrature level_symmetric(int n) {

@@ -39,4 +39,11 @@ Quadrature level_symmetric(int n);
 // Refines the polar angle where forward-peaked phase functions need it.
 Quadrature product_set(int polar, int azimuthal);
 
+// The same, with Gauss-Legendre on each hemisphere apart (`polar` / 2 nodes on
+// [0, 1] and on [-1, 0]): exact for the half-range moments of mu up to
+// polar - 1, so planar irradiances of a field that is smooth on each
+// hemisphere but not across the horizon (a uniform sky, a thin slab's grazing
+// glow) are exact or nearly, where full-range nodes are not (docs/validation.md).
+Quadrature half_range_product_set(int polar, int azimuthal);
+
 }  // namespace murk::solver

@@ -10,7 +10,6 @@
 #include <thread>
 
 #include "murk/core/scene/geometry.h"
-#include "murk/core/scene/quality.h"
 #include "murk/core/solver/band_solver.h"
 #include "murk/core/solver/direct_light.h"
 #include "murk/core/solver/planner.h"
@@ -117,19 +116,27 @@ void plan(Context& ctx, SolveReport& report) {
                                   ? std::to_string(skipped) + " band(s) outside the CIE observer"
                                   : "the CIE sRGB sensor sees all " + std::to_string(nb) + " bands",
                               skipped ? "skipped, no effect on colour frames" : "all solved"});
-  // Single scattering when the scattering optical thickness is small.
+  // Single scattering when the scattering optical thickness is small: across
+  // the domain's diagonal, the longest path in an open box. With periodic
+  // sides light travels on sideways, unbounded (a grazing beam in a thin slab
+  // scatters again over many domains: DISORT 1a's reflection lost 1.3 %), so
+  // it is always iterated.
   double tau_s = 0.0;
   const double diag = ctx.grid.extent().norm();
   for (const auto& m : ctx.media)
     for (double s : m.sigma_s) tau_s = std::max(tau_s, s * diag);
-  if (tau_s < 0.01) {
+  const bool periodic = ctx.bounds.periodic_x || ctx.bounds.periodic_y;
+  if (tau_s < 0.01 && !periodic) {
     ctx.single_scattering = true;
     report.decisions.push_back(
         {"orders", "scattering optical thickness across the domain " + fmt(tau_s) + " < 0.01",
          "first order only; higher orders add < " + fmt(100 * tau_s) + " %"});
   } else {
     report.decisions.push_back({"orders",
-                                "scattering optical thickness across the domain " + fmt(tau_s),
+                                (periodic ? "periodic sides: light travels on sideways; scattering optical "
+                                            "thickness across the domain "
+                                          : "scattering optical thickness across the domain ") +
+                                    fmt(tau_s),
                                 "multiple scattering iterated to tolerance"});
   }
 }

@@ -64,3 +64,20 @@ TEST(Quadrature, OctantReflectionsMapTheSetOntoItself) {
     }
   }
 }
+
+TEST(Quadrature, HalfRangeSetIntegratesEachHemisphereExactly) {
+  // The upper hemisphere's moments of mu: 2 pi / (k + 1), exact up to k = polar - 1
+  // for Gauss-Legendre on [0, 1]; full-range nodes are not exact even for the
+  // planar irradiance of a uniform sky (k = 1): that was the probes' +0.3 %.
+  for (int polar : {4, 8, 16}) {
+    const Quadrature q = half_range_product_set(polar, 2 * polar);
+    EXPECT_NEAR(q.integrate([](const Eigen::Vector3d&) { return 1.0; }), 4 * M_PI, 1e-9) << q.name;
+    for (int k = 0; k < polar; ++k) {
+      const double up = q.integrate([&](const Eigen::Vector3d& w) { return w.z() > 0 ? std::pow(w.z(), k) : 0.0; });
+      EXPECT_NEAR(up, 2 * M_PI / (k + 1), 1e-9) << q.name << " moment " << k;
+    }
+  }
+  const Quadrature full = product_set(16, 32);
+  const double e_down = full.integrate([](const Eigen::Vector3d& w) { return w.z() > 0 ? w.z() : 0.0; });
+  EXPECT_GT(std::abs(e_down / M_PI - 1.0), 1e-3) << "full-range Gauss-Legendre is exact for a uniform sky's flux";
+}
