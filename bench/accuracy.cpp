@@ -186,11 +186,11 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
   dom.frame = render::render_bands(field, rs.view.pose, rays, rs.view.mount, options, nullptr);
   r.render_s = since(t_render);
   for (const auto& p : ref.seabed_points) {
-    const auto pr = field.probe(p, {}, 16);
+    const auto pr = field.probe(p, {});
     dom.seabed.insert(dom.seabed.end(), pr.e_down.begin(), pr.e_down.end());
   }
   for (const auto& p : ref.probe_points) {
-    const auto pr = field.probe(p, {}, 16);
+    const auto pr = field.probe(p, {});
     dom.probe.insert(dom.probe.end(), pr.e_down.begin(), pr.e_down.end());
     dom.probe.insert(dom.probe.end(), pr.e_up.begin(), pr.e_up.end());
   }

@@ -85,9 +85,11 @@ class LightField {
   std::vector<double> radiance(const Eigen::Vector3d& p, const Eigen::Vector3d& from,
                                SurfaceHit* hit = nullptr) const;
   // Irradiances at p, integrating the diffuse radiance over a product set of
-  // polar x 2 polar directions.
+  // polar x 2 polar directions, Gauss-Legendre on each hemisphere. 32 polar
+  // nodes: at 16 a spot's scattered light in periodic water was sampled up to
+  // 3 points of error off (docs/validation.md); 64 moves them by < 1 point.
   ProbeResult probe(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& directions,
-                    int polar = 16) const;
+                    int polar = 32) const;
 
   // The pieces of radiance(), for the renderer. Spans hold band_stride() floats.
   // radiance = in_scattered + transmittance * end_radiance.
