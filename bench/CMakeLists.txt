@@ -41,7 +41,7 @@ if(MURK_BUILD_TESTS)
            COMMAND validate --quality default --check 0.03
                    --problems DISORT1a,DISORT1b,DISORT1c,DISORT1d,DISORT1f,DISORT3b,DISORT6b,DISORT6c,DISORT11a,DISORT12a,DISORT13b)
   # At high, fluxes to 1 % and radiances to 3 %, its targets: every problem but
-  # 1b and 3a, whose reflected fluxes miss by 2.0 and 1.1 % (the thin slab's
+  # 1b and 3a, whose reflected fluxes miss by 2.1 and 1.1 % (the thin slab's
   # grazing light, and 3a's order; docs/validation.md) and whose radiances are
   # checked alone. The thick slabs (32 optical depths, the multiple scattering
   # rule's S16) are a test of their own, to run beside the rest.
