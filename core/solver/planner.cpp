@@ -108,6 +108,7 @@ SolverSettings resolve_settings(const scene::SceneDesc& scene) {
   s.tolerance = preset.tolerance;
   s.max_orders = preset.max_orders;
   if (sv.delta_m) s.delta_m = *sv.delta_m;
+  if (sv.sh_order) s.sh_order = *sv.sh_order;  // the grid's K' is the scene's order's
   plan_grid(scene, preset, s);
   if (sv.grid) s.grid = *sv.grid;
   plan_directions(preset, s);
