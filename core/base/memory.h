@@ -1,6 +1,8 @@
 #pragma once
 // Process-wide memory settings, made once by a program's main.
 
+#include <cstddef>
+
 namespace murk::base {
 
 // Keeps memory that frames free in the process's heap for the next frame.
@@ -11,5 +13,10 @@ namespace murk::base {
 // memory, which a renderer needs again anyway. The programs that render
 // (murk, murk-server, the benchmarks) call it first thing.
 void keep_freed_memory();
+
+// Bytes a new allocation can take without the kernel killing the process: the
+// kernel's MemAvailable, within the cgroup's limit less its use (containers),
+// and the physical memory where neither is readable.
+std::size_t available_memory_bytes();
 
 }  // namespace murk::base

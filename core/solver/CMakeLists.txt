@@ -7,6 +7,7 @@ add_library(murk_solver
   sweep.cpp
   solver.cpp
   planner.cpp
+  memory_plan.cpp
   band_solver.cpp
   iteration.cpp
   volume_file.cpp)

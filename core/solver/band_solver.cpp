@@ -129,7 +129,7 @@ void BandSolver::run(int band, SolvedBand& out, BandReport& rep) {
   setup_ = make_sweep_setup(g, ctx_.bounds, ctx_.quad, ctx_.media[band_], albedo);
   // Spare cores (fewer bands than threads) share this band's ordinates, when a
   // sweep is big enough to pay for starting threads.
-  const int active = std::max(1, ctx_.active_bands);
+  const int active = std::max(1, std::min(ctx_.active_bands, ctx_.bands_in_flight));
   if (g.count() * ctx_.quad.size() > 200000)
     setup_.threads = std::max(1, ctx_.settings.threads / active);
   const BandMedium& m = ctx_.media[band_];
@@ -219,7 +219,8 @@ void BandSolver::solve_set(const LightSet& set, bool gmres, BandReport& rep) {
                         report_progress(sweeps, residual, remaining, per_sweep);
                       },
                       ctx_.settings.tolerance,
-                      ctx_.settings.max_orders};
+                      ctx_.settings.max_orders,
+                      ctx_.gmres_restart};
     if (gmres)
       solver::gmres(t, x_, scratch_, rep);
     else

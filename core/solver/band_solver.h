@@ -49,6 +49,8 @@ struct Context {
   std::vector<bool> skip;
   bool single_scattering = false;
   int active_bands = 1;
+  int bands_in_flight = 1;  // solved at once (plan_memory)
+  int gmres_restart = 20;
   const SolveControl* control = nullptr;
   Clock::time_point t0;
   std::mutex progress_mutex;

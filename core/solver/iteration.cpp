@@ -106,7 +106,7 @@ void source_iteration(const Transport& t, double scale, TransportState& x, Itera
 }
 
 void gmres(const Transport& t, TransportState& x, IterationScratch& scratch, BandReport& rep) {
-  const int restart = 20;
+  const int restart = std::max(1, t.restart);
   TransportState& tmp = scratch.next;
   TransportState& tx = scratch.diff;
   tmp.resize(t.setup);

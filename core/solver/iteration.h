@@ -19,6 +19,7 @@ struct Transport {
   std::function<void(int sweeps, double residual, double remaining_sweeps, double per_sweep)> progress;
   double tolerance = 1e-4;
   int max_orders = 1000;
+  int restart = 20;  // GMRES: sweeps between restarts (its basis holds restart + 1 states)
 };
 
 // States the iterations work in, kept by the caller from one solve to the next.

@@ -82,19 +82,25 @@ double ordinates(int sn_order) { return double(sn_order) * (sn_order + 2); }
 // rule): more directions and a higher SH order, in steps of S4 and two orders
 // down from the preset's `diffuse_` pair, the first whose work per sweep
 // (voxels x ordinates x SH coefficients: the source's two matrix products)
-// stays within what the preset's own settings spend on its largest grid.
-void plan_directions(const scene::QualityPreset& preset, SolverSettings& s) {
+// stays within what the preset's own settings spend on its largest grid. Each
+// candidate's grid is planned at its own order: a higher order cuts less of
+// the peak, so K' and the voxels it needs grow. A scene's own sh_order stays.
+void plan_directions(const scene::SceneDesc& scene, const scene::QualityPreset& preset, SolverSettings& s) {
   s.diffuse = s.albedo_max >= preset.diffuse_albedo;
   if (!s.diffuse) return;
-  const double voxels = double(s.grid[0]) * s.grid[1] * s.grid[2];
   const double budget = preset.max_voxels * ordinates(preset.sn_order) * (preset.sh_order + 1) * (preset.sh_order + 1);
   for (int sn = preset.diffuse_sn_order, l = preset.diffuse_sh_order; sn > preset.sn_order && l > preset.sh_order;
-       sn -= 4, l -= 2)
-    if (voxels * ordinates(sn) * (l + 1) * (l + 1) <= budget) {
+       sn -= 4, l -= 2) {
+    SolverSettings t = s;
+    t.sh_order = scene.solver.sh_order.value_or(l);
+    if (!scene.solver.grid) plan_grid(scene, preset, t);
+    const double voxels = double(t.grid[0]) * t.grid[1] * t.grid[2];
+    if (voxels * ordinates(sn) * (t.sh_order + 1) * (t.sh_order + 1) <= budget) {
+      s = t;
       s.sn_order = sn;
-      s.sh_order = l;
       return;
     }
+  }
 }
 
 }  // namespace
@@ -111,8 +117,7 @@ SolverSettings resolve_settings(const scene::SceneDesc& scene) {
   if (sv.sh_order) s.sh_order = *sv.sh_order;  // the grid's K' is the scene's order's
   plan_grid(scene, preset, s);
   if (sv.grid) s.grid = *sv.grid;
-  plan_directions(preset, s);
-  if (sv.sh_order) s.sh_order = *sv.sh_order;
+  plan_directions(scene, preset, s);
   const Eigen::Vector3d size = scene.domain.size();
   for (int a = 0; a < 3; ++a)
     if (a == 2 || !s.laterally_uniform)

@@ -12,6 +12,7 @@
 #include "murk/core/scene/geometry.h"
 #include "murk/core/solver/band_solver.h"
 #include "murk/core/solver/direct_light.h"
+#include "murk/core/solver/memory_plan.h"
 #include "murk/core/solver/planner.h"
 #include "murk/core/solver/spherical_harmonics.h"
 #include "murk/core/solver/sweep.h"
@@ -405,18 +406,6 @@ void load_light_sets(Context& ctx, const scene::SceneDesc& scene, const SolvedVo
       for (int k = 0; k < nb; ++k) ctx.seabed_albedo[c * nb + k] = scene.seabed->albedo[k];
 }
 
-// Per band in flight: the source and radiance at every ordinate (floats), and
-// a few states; plus the direct loads.
-std::size_t memory_estimate(const Context& ctx, int bands) {
-  const Grid& g = ctx.grid;
-  const std::size_t ncoef = static_cast<std::size_t>(sh_count(ctx.settings.sh_order));
-  const std::size_t per_band = g.count() * (2 * ctx.quad.size() + 6 * ncoef) * sizeof(float);
-  std::size_t loads = 0;
-  for (const auto& set : ctx.sets) loads += set.direct.lights.size();
-  return per_band * std::min<std::size_t>(std::size_t(bands), std::size_t(ctx.settings.threads)) +
-         loads * g.count() * (std::size_t(bands) + 3) * sizeof(double);
-}
-
 // Every band on the worker threads, each keeping one BandSolver; the first
 // failure stops the others and is rethrown.
 void solve_bands(Context& ctx, const scene::SceneDesc& scene, SolvedVolume& vol) {
@@ -449,7 +438,7 @@ void solve_bands(Context& ctx, const scene::SceneDesc& scene, SolvedVolume& vol)
       ctx.bands_done.fetch_add(1);
     }
   };
-  const int nthreads = std::min(ctx.settings.threads, nb);
+  const int nthreads = std::min({ctx.settings.threads, nb, ctx.bands_in_flight});
   std::vector<std::thread> pool;
   for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
   worker();
@@ -487,7 +476,11 @@ SolvedVolume solve(const scene::SceneDesc& scene_in, const SolverSettings& setti
   report.quadrature = ctx.quad.name;
   report.voxels = ctx.grid.count();
   report.ordinates = ctx.quad.size();
-  report.memory_bytes = memory_estimate(ctx, scene.wavelengths.size());
+  const MemoryPlan memory = plan_memory(ctx, report);
+  report.memory_bytes = memory.bytes;
+  ctx.bands_in_flight = memory.bands_in_flight;
+  ctx.gmres_restart = memory.gmres_restart;
+  if (memory.gmres_restart == 0) ctx.settings.acceleration = Acceleration::none;
   vol.grid = ctx.grid;
   vol.quadrature = ctx.quad.name;
   vol.sh_order = ctx.settings.sh_order;

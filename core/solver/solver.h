@@ -29,6 +29,10 @@ struct SolverSettings {
   bool delta_m = true;
   Acceleration acceleration = Acceleration::automatic;
   int threads = 0;         // 0: all cores
+  // Bytes the solve may hold; 0: 90 % of what the machine has available
+  // (base::available_memory_bytes). The solve fits itself in or refuses
+  // (memory_plan.h). Not stored.
+  std::size_t memory_limit = 0;
   int rays_per_patch = 4;  // direct-light rays per boundary cell, per axis
   bool plan = true;        // let the planner skip what the scene does not need
   // What set the grid (resolve_settings): the largest scaled extinction K' of
@@ -169,6 +173,13 @@ struct SolveControl {
 class SolveCancelled : public std::runtime_error {
  public:
   SolveCancelled() : std::runtime_error("solve cancelled") {}
+};
+
+// The solve would not fit in memory even one band at a time by source
+// iteration; thrown before its big arrays are allocated.
+class SolveTooLarge : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 SolvedVolume solve(const scene::SceneDesc& scene, const SolverSettings& settings, const SolveControl& control = {});

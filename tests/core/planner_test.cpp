@@ -110,3 +110,17 @@ TEST(Planner, TheRuleStaysWithinThePresetsWorkPerSweep) {
   EXPECT_EQ(settings_of(slab(0.001, 0.099, "high, grid: [128, 128, 128]")).sn_order, high.sn_order)
       << "2e6 voxels: no room for more directions";
 }
+
+TEST(Planner, TheRulesGridIsPlannedAtTheRulesOrder) {
+  const scene::QualityPreset& high = scene::quality_preset(scene::Quality::high);
+  // c = 1 1/m over 10 m at albedo 0.95: the layers follow K', which grows with the order.
+  const auto rule = settings_of(slab(0.05, 0.95, "high"));
+  ASSERT_TRUE(rule.diffuse);
+  ASSERT_EQ(rule.sh_order, high.diffuse_sh_order);
+  const auto set = settings_of(slab(0.05, 0.95, "high, sh_order: " + std::to_string(high.diffuse_sh_order)));
+  EXPECT_NEAR(rule.extinction_max, set.extinction_max, 1e-12) << "K' at the order the solve uses";
+  EXPECT_EQ(rule.grid[2], set.grid[2]);
+  EXPECT_LE(rule.voxel_optical_depth, high.voxel_optical_depth + 1e-9);
+  const auto preset_order = settings_of(slab(0.05, 0.95, "high, sh_order: " + std::to_string(high.sh_order)));
+  EXPECT_GT(rule.grid[2], preset_order.grid[2]) << "a higher order cuts less of the peak: more layers";
+}
