@@ -103,8 +103,10 @@ void march_sources(const LightField::Shared& sh, const float* src, const float* 
                     const float* c = sh.c_at(v);
                     for (int k = 0; k < s; ++k) peak[k] += (c[k] - kt[k]) * l;
                   }
+                  // The bands only: the padding lanes have K' = 0 and keep their
+                  // transmittance, and a ray along a periodic side never leaves.
                   bool alive = false;
-                  for (int k = 0; k < s && !alive; ++k) alive = trans[k] > 1e-22f;
+                  for (int k = 0; k < sh.nb && !alive; ++k) alive = trans[k] > 1e-22f;
                   if constexpr (Track) {
                     const double t_end = track->t.empty() ? len : track->t.back() + len;
                     track->t.push_back(t_end);

@@ -213,6 +213,14 @@ RayStop LightField::trace_water(const Eigen::Vector3d& p, const Eigen::Vector3d&
       stop.end = RayEnd::none;
     }
   }
+  // A ray along a periodic side meets the top or the seabed only after
+  // thousands of kilometres, or never: it ends in the water at a thousand
+  // diagonals, where any water has absorbed it (and marches stay finite).
+  const double far = 1e3 * g.extent().norm();
+  if (t > far) {
+    t = far;
+    stop.end = RayEnd::none;
+  }
   t = std::max(t, 0.0);
   const bool periodic = s.bounds.periodic_x || s.bounds.periodic_y;
   stop.t = t;

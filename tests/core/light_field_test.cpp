@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "murk/core/optics/water_iop.h"
 #include "murk/core/reference/path_tracer.h"
@@ -242,4 +243,45 @@ solver: {grid: [16, 16, 8], directions: S8, sh_order: 3, tolerance: 1e-5}
   }
   EXPECT_LT(worst_veil, 0.5 * worst_sh)
       << "the exact first scattering should halve the worst error";
+}
+
+TEST(LightField, AHorizontalRayInPeriodicWaterEnds) {
+  // A camera looking along a periodic side never leaves the box: the march
+  // stops where the water has absorbed the ray, however far that is.
+  const solver::SolvedVolume v = solve_text(R"(
+spectrum: {bands: [450, 500, 550]}
+domain: {size: [8.4, 4.9, 2.3], lateral: periodic, top: water_surface, bottom: seabed}
+water: {absorption: 0.16, scattering: 0.23, phase: petzold}
+seabed: {albedo: 0.46}
+lights:
+  - {type: sun, zenith_deg: 50, azimuth_deg: 30, irradiance: 1.5}
+  - {type: sky, model: cardioid, radiance: 0.05}
+solver: {quality: fast}
+)");
+  const lightfield::LightField f(v);
+  const Eigen::Vector3d p(4.5, 2.46, 1.99);
+  for (const Eigen::Vector3d& d : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0),
+                                   Eigen::Vector3d(1, 0, std::cos(std::numbers::pi / 2))}) {
+    const lightfield::RayStop stop = f.trace(p, d);
+    std::vector<float> l(std::size_t(f.band_stride()), 0.0f);
+    f.add_stored_light(p, d, stop.t, l);
+    EXPECT_TRUE(std::isfinite(l[1]) && l[1] > 0.0f) << d.transpose() << ": " << l[1] << ", ray to " << stop.t;
+    EXPECT_LE(stop.t, 1e3 * v.grid.extent().norm()) << d.transpose();
+  }
+  // Clear "water" (no absorption, no scattering) absorbs nothing: the ray still ends.
+  const solver::SolvedVolume clear = solve_text(R"(
+spectrum: {bands: [500]}
+domain: {size: [4, 4, 2], lateral: periodic, top: open, bottom: seabed}
+water: {absorption: 0, scattering: 0}
+seabed: {albedo: 0.5}
+lights: [{type: sun, zenith_deg: 30, irradiance: 1.5}]
+solver: {quality: fast}
+)");
+  const lightfield::LightField fc(clear);
+  const Eigen::Vector3d d(1, 0, std::cos(std::numbers::pi / 2));
+  const lightfield::RayStop stop = fc.trace({2, 2, 1}, d);
+  std::vector<float> l(std::size_t(fc.band_stride()), 0.0f);
+  fc.add_stored_light({2, 2, 1}, d, stop.t, l);
+  EXPECT_EQ(stop.end, lightfield::RayEnd::none);
+  EXPECT_TRUE(std::isfinite(l[0]));
 }
