@@ -134,9 +134,7 @@ void BandSolver::run(int band, SolvedBand& out, BandReport& rep) {
     setup_.threads = std::max(1, ctx_.settings.threads / active);
   const BandMedium& m = ctx_.media[band_];
   rep.max_albedo = m.max_albedo();
-  const bool gmres =
-      ctx_.settings.acceleration == Acceleration::gmres ||
-      (ctx_.settings.acceleration == Acceleration::automatic && rep.max_albedo >= 0.8);
+  const bool gmres = uses_gmres(ctx_.settings.acceleration, rep.max_albedo);
   rep.method = ctx_.single_scattering ? "single scattering"
                : gmres                ? "gmres"
                                       : "source iteration";

@@ -22,6 +22,13 @@ struct Transport {
   int restart = 20;  // GMRES: sweeps between restarts (its basis holds restart + 1 states)
 };
 
+// Whether a band of this scaled single-scattering albedo runs GMRES: always
+// with `acceleration: gmres`, from albedo 0.8 with `auto`, where source
+// iteration needs hundreds of sweeps.
+inline bool uses_gmres(Acceleration acceleration, double scaled_albedo) {
+  return acceleration == Acceleration::gmres || (acceleration == Acceleration::automatic && scaled_albedo >= 0.8);
+}
+
 // States the iterations work in, kept by the caller from one solve to the next.
 struct IterationScratch {
   TransportState next, diff;

@@ -24,10 +24,9 @@ std::string fmt_gib(std::size_t bytes) {
 
 // Whether any band the solve runs would use GMRES (BandSolver::run's choice).
 bool any_gmres(const Context& ctx) {
-  if (ctx.single_scattering || ctx.settings.acceleration == Acceleration::none) return false;
+  if (ctx.single_scattering) return false;
   for (std::size_t b = 0; b < ctx.media.size(); ++b)
-    if (!ctx.skip[b] && (ctx.settings.acceleration == Acceleration::gmres || ctx.media[b].max_albedo() >= 0.8))
-      return true;
+    if (!ctx.skip[b] && uses_gmres(ctx.settings.acceleration, ctx.media[b].max_albedo())) return true;
   return false;
 }
 

@@ -93,7 +93,7 @@ void plan_directions(const scene::SceneDesc& scene, const scene::QualityPreset& 
        sn -= 4, l -= 2) {
     SolverSettings t = s;
     t.sh_order = scene.solver.sh_order.value_or(l);
-    if (!scene.solver.grid) plan_grid(scene, preset, t);
+    if (!scene.solver.grid && !scene.solver.sh_order) plan_grid(scene, preset, t);  // else the scene set it, or s has it at t's order
     const double voxels = double(t.grid[0]) * t.grid[1] * t.grid[2];
     if (voxels * ordinates(sn) * (t.sh_order + 1) * (t.sh_order + 1) <= budget) {
       s = t;
