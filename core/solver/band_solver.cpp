@@ -17,35 +17,35 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 // Adds one light's first scattering (its direct beam's collisions, scattered
 // by the truncated phase function) to source (ncoef x voxels).
+// The first scattering of collided light, in the truncated phase function's
+// series: each moment of the directions it travelled times chi'_l. Light that
+// arrived along one direction gives Y_lm(direction); from every side, l = 0 only.
 void add_first_scattering(const Context& ctx, const std::vector<double>& collided,
-                          const std::vector<Eigen::Vector3d>& flows, int nb, int band,
-                          const SweepSetup& s, Eigen::MatrixXf& source) {
+                          const std::vector<float>& directions, int moments, int nb, int band,
+                          Eigen::MatrixXf& source) {
   const Grid& g = ctx.grid;
   const BandMedium& m = ctx.media[band];
   const int order = m.sh_order;
-  std::vector<double> y(static_cast<std::size_t>(s.ncoef));
+  if ((order + 1) * (order + 1) > moments)
+    throw std::logic_error("solve: the direct load's moments stop below the solve's SH order");
   const double inv_v = 1.0 / g.volume();
   for (std::size_t v = 0; v < g.count(); ++v) {
     const double c = collided[v * nb + band];
     if (c <= 0.0) continue;
     double all = 0.0;
     for (int k = 0; k < nb; ++k) all += collided[v * nb + k];
-    const Eigen::Vector3d& flow = flows[v];
-    const double fn = flow.norm();
-    // The beams' spread in this voxel as an HG-like cone of mean cosine gbar:
-    // a far voxel sees one direction (gbar = 1), the lamp's own voxel all of them.
-    const double gbar = all > 0.0 ? std::min(1.0, fn / all) : 0.0;
-    const Eigen::Vector3d dir = fn > 0.0 ? Eigen::Vector3d(flow / fn) : Eigen::Vector3d::UnitZ();
-    eval_sh(order, dir, y);
     const std::size_t mv = m.at(v);
     const double k_t = m.sigma_t[mv];
     const double scattered = k_t > 0.0 ? m.sigma_s[mv] / k_t * c * inv_v : 0.0;
-    double gl = 1.0;
-    for (int l = 0; l <= order; ++l, gl *= gbar)
+    // The moments sum every band's power; this band's light is taken to have
+    // travelled the same directions.
+    const double per_power = scattered / all;
+    const float* y = directions.data() + v * static_cast<std::size_t>(moments);
+    for (int l = 0; l <= order; ++l)
       for (int mm = -l; mm <= l; ++mm) {
         const int ci = sh_index(l, mm);
         source(ci, static_cast<Eigen::Index>(v)) +=
-            static_cast<float>(scattered * m.chi(l, static_cast<Eigen::Index>(mv)) * gl * y[ci]);
+            static_cast<float>(per_power * m.chi(l, static_cast<Eigen::Index>(mv)) * double(y[ci]));
       }
   }
 }
@@ -70,14 +70,14 @@ void first_order(const Context& ctx, const LightSet& set, int band, const SweepS
   // A veiled lamp's far copies (periodic sides) stay in the solve.
   for (std::size_t i = 0; i < direct.lights.size(); ++i) {
     const LightLoad& light = direct.lights[i];
-    add_first_scattering(ctx, light.collided, light.flow, nb, band, s,
+    add_first_scattering(ctx, light.collided, light.direction, light.moments, nb, band,
                          i < set.veiled.size() && set.veiled[i] ? drawn : b.source);
     if (i < set.per_point.size() && set.per_point[i]) {
       if (per_point.size() == 0) per_point.setZero(b.source.rows(), b.source.cols());
-      add_first_scattering(ctx, light.collided, light.flow, nb, band, s, per_point);
+      add_first_scattering(ctx, light.collided, light.direction, light.moments, nb, band, per_point);
     }
     if (!light.far_collided.empty())
-      add_first_scattering(ctx, light.far_collided, light.far_flow, nb, band, s, b.source);
+      add_first_scattering(ctx, light.far_collided, light.far_direction, light.moments, nb, band, b.source);
   }
   for (std::size_t v = 0; v < g.count(); ++v) {
     const double q = direct.object_reflected[v * nb + band];

@@ -7,6 +7,7 @@
 
 #include "murk/core/optics/interface.h"
 #include "murk/core/solver/march.h"
+#include "murk/core/solver/spherical_harmonics.h"
 
 namespace murk::solver {
 
@@ -27,9 +28,9 @@ class RayTracer {
   // near_cells >= 0: collisions more than near_cells cells from where the ray
   // started (in x or y) go to the light's far part.
   RayTracer(const Grid& g, const scene::Boundaries& b, const std::vector<BandMedium>& media,
-            const scene::ObjectSet& objects, DirectLoad& load, LightLoad& light, int near_cells = -1)
+            const scene::ObjectSet& objects, DirectLoad& load, LightLoad& light, int sh_order, int near_cells = -1)
       : g_(g), b_(b), media_(media), objects_(objects), load_(load), light_(light), nb_(static_cast<int>(media.size())),
-        near_cells_(near_cells) {}
+        near_cells_(near_cells), sh_order_(sh_order), y_(static_cast<std::size_t>(light.moments)) {}
 
   void trace(Vec3 p, Vec3 d, std::vector<double> w) {
     double w0 = 0.0;
@@ -40,6 +41,7 @@ class RayTracer {
     Eigen::Vector2d cells_before = Eigen::Vector2d::Zero();
     const Vec3 lo = g_.origin, ext = g_.extent();
     for (int bounce = 0; bounce < 64; ++bounce) {
+      eval_sh(sh_order_, d, y_);
       double t_obj = t_far;
       std::optional<scene::Hit> hit;
       if (!objects_.empty()) {
@@ -67,7 +69,8 @@ class RayTracer {
           dep_sum += dep;
           left += w[k];
         }
-        (far ? light_.far_flow : light_.flow)[v] += dep_sum * d;
+        float* moments = (far ? light_.far_direction : light_.direction).data() + v * light_.moments;
+        for (int i = 0; i < light_.moments; ++i) moments[i] += static_cast<float>(dep_sum * y_[i]);
         spent = left < 1e-13 * w0;
         return !spent;
       });
@@ -137,6 +140,8 @@ class RayTracer {
   LightLoad& light_;
   int nb_;
   int near_cells_;
+  int sh_order_;
+  std::vector<double> y_;  // Y_lm of the current leg's direction
 };
 
 void load_lamp(const scene::LampDesc& lamp, const scene::VehicleDesc& vehicle, const Grid& g,
@@ -195,6 +200,14 @@ void load_lamp(const scene::LampDesc& lamp, const scene::VehicleDesc& vehicle, c
   }
 }
 
+LightLoad& new_light(DirectLoad& load, std::size_t voxels, int moments) {
+  LightLoad& ll = load.lights.emplace_back();
+  ll.moments = moments;
+  ll.collided.assign(voxels * load.bands, 0.0);
+  ll.direction.assign(voxels * moments, 0.0f);
+  return ll;
+}
+
 }  // namespace
 
 DirectLoad load_direct(const scene::SceneDesc& scene, const Grid& g,
@@ -207,23 +220,21 @@ DirectLoad load_direct(const scene::SceneDesc& scene, const Grid& g,
   load.object_reflected.assign(g.count() * nb, 0.0);
   load.tallies.assign(nb, {});
   const int s = std::max(1, options.rays_per_patch);
+  const int order = std::max(0, options.sh_order);
+  const int moments = (order + 1) * (order + 1);
   for (const auto& light : scene.lights) {
     if (const auto* lamp = std::get_if<scene::LampDesc>(&light.light)) {
-      LightLoad& ll = load.lights.emplace_back();
-      ll.collided.assign(g.count() * nb, 0.0);
-      ll.flow.assign(g.count(), Vec3::Zero());
+      LightLoad& ll = new_light(load, g.count(), moments);
       const bool split = options.near_cells >= 0 && (b.periodic_x || b.periodic_y);
       if (split) {
         ll.far_collided.assign(g.count() * nb, 0.0);
-        ll.far_flow.assign(g.count(), Vec3::Zero());
+        ll.far_direction.assign(g.count() * moments, 0.0f);
       }
-      RayTracer tracer(g, b, media, objects, load, ll, split ? options.near_cells : -1);
+      RayTracer tracer(g, b, media, objects, load, ll, order, split ? options.near_cells : -1);
       load_lamp(*lamp, scene.vehicle, g, s, tracer, load);
     } else if (const auto* sun = std::get_if<scene::SunDesc>(&light.light)) {
-      LightLoad& ll = load.lights.emplace_back();
-      ll.collided.assign(g.count() * nb, 0.0);
-      ll.flow.assign(g.count(), Vec3::Zero());
-      RayTracer tracer(g, b, media, objects, load, ll);
+      LightLoad& ll = new_light(load, g.count(), moments);
+      RayTracer tracer(g, b, media, objects, load, ll, order);
       const scene::SunInWater sw = scene::sun_in_water(*sun, b);
       const double top = g.origin.z() + g.extent().z() - 1e-9 * g.voxel.z();
       const double da = g.voxel.x() * g.voxel.y() / (s * s);

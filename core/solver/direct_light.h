@@ -20,11 +20,18 @@ namespace murk::solver {
 // With periodic sides and LoadOptions::near_cells >= 0, a lamp's collisions are
 // kept in two parts: those of its copies within near_cells cells of the voxel
 // (in x and y; the lamp itself is cell 0), and those of the farther copies.
+// The directions the collided light travelled are kept as their spherical
+// harmonic moments up to the solve's order, which is what the truncated phase
+// function's first scattering needs: a single mean direction cannot hold light
+// that arrives from several sides (a lamp's periodic copies all around a voxel,
+// a surface's reflection), and the scattered light of a ring of horizontal
+// beams is not that of an isotropic field.
 struct LightLoad {
+  int moments = 0;                     // (order + 1)^2 per voxel
   std::vector<double> collided;        // W, [voxel * bands + band]
-  std::vector<Eigen::Vector3d> flow;   // per voxel: sum of collided power (all bands) x direction
+  std::vector<float> direction;        // [voxel * moments + sh_index]: sum of collided power (all bands) x Y_lm
   std::vector<double> far_collided;    // the farther copies' part; empty unless split
-  std::vector<Eigen::Vector3d> far_flow;
+  std::vector<float> far_direction;
 };
 
 struct DirectTallies {  // per band, W
@@ -42,6 +49,7 @@ struct DirectLoad {
 struct LoadOptions {
   int rays_per_patch = 4;  // per axis, per boundary face cell (lamps) or top cell (sun)
   int near_cells = -1;     // periodic sides, >= 0: split each lamp's collisions (LightLoad)
+  int sh_order = 1;        // the order of LightLoad's direction moments
 };
 
 DirectLoad load_direct(const scene::SceneDesc& scene, const Grid& grid,

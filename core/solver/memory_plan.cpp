@@ -58,9 +58,10 @@ std::size_t solve_memory(const Context& ctx, int bands_in_flight, int gmres_rest
   std::size_t shared = bands * voxels * ncoef * sizeof(float);
   for (const auto& m : ctx.media)
     if (m.stride > 0) shared += voxels * (5 + std::size_t(m.sh_order) + 1) * sizeof(double);
-  std::size_t loads = 0;
-  for (const auto& set : ctx.sets) loads += set.direct.lights.size();
-  shared += loads * voxels * (bands + 3) * sizeof(double);
+  for (const auto& set : ctx.sets)
+    for (const auto& l : set.direct.lights)
+      shared += (l.collided.size() + l.far_collided.size()) * sizeof(double) +
+                (l.direction.size() + l.far_direction.size()) * sizeof(float);
   return per_band * std::size_t(std::max(1, bands_in_flight)) + shared;
 }
 
