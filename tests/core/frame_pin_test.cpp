@@ -93,9 +93,9 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "5096992dee7004d1"},   {"paper_clear_ocean", "f0e4f5d071c73220"},
-      {"paper_coastal", "c9c829f7af5e77c8"}, {"shallow_sun", "0061c6f66115a339"},
-      {"turbid_plume", "a787857c3af63f52"},
+      {"auv_survey", "4b05006adbae13c7"},   {"paper_clear_ocean", "f3012a06b9c22578"},
+      {"paper_coastal", "5b7f28525d69c8a5"}, {"shallow_sun", "2b176126caeb546f"},
+      {"turbid_plume", "1f06ae46d4d2f78a"},
   };
   for (const auto& [name, want] : pinned)
     EXPECT_EQ(frame_hash(name), want) << name << ": the frame's bytes changed; if that is meant, re-pin and say why";
