@@ -122,3 +122,35 @@ TEST(LampVeil, ARayCrossingASideSeesTheNextCellsCopies) {
         << "veil cells " << cells << ": whole ray " << whole[0] << ", in two pieces " << expected;
   }
 }
+
+TEST(LampVeil, TheSolvedCopiesScatterTheirLightAsItArrives) {
+  // Clear HG 0.85 water at SH order 3 in a 2.7 m periodic box, a camera looking
+  // down. Each copy the veil leaves to the solve arrives nearly horizontally,
+  // from every side; the solve scatters it with the truncated series, the veil
+  // with the exact phase function, and they differ by that truncation only.
+  // So moving copies from the solve to the veil (1 cell to 3) moves the
+  // radiance little: 0.98-1.01 here (measured). When the load kept one mean
+  // direction per voxel, those copies' flows cancelled and their light was
+  // scattered as if isotropic: 1.02-1.08 here, and a frame of the campaign's
+  // seed 2 went from 10.6 to 3.9 % error between 1 and 4 cells (now 2.7, 2.4 %).
+  auto box = [](int cells) {
+    return solve_text(R"(
+water: {absorption: 0.08, scattering: 0.09, phase: {type: henyey_greenstein, g: 0.85}}
+seabed: {albedo: 0.12}
+spectrum: {bands: [500]}
+domain: {size: [2.7, 2.7, 4], origin: [-1.35, -1.35, 0], lateral: periodic}
+lights: [{type: point, position: [0.4, 0.3, 1.0], power_w: 100}]
+solver: {grid: [9, 9, 12], directions: S8, sh_order: 3, veil_cells: )" +
+                      std::to_string(cells) + "}\n");
+  };
+  const solver::SolvedVolume one = box(1), three = box(3);
+  ASSERT_EQ(one.veil_cells, 1);
+  ASSERT_EQ(three.veil_cells, 3);
+  const lightfield::LightField f1(one), f3(three);
+  const Eigen::Vector3d camera(-0.2, -0.4, 3.7);
+  for (const Eigen::Vector3d& d : {dir(0, 0, -1), dir(0.4, 0.2, -1), dir(-0.5, 0.3, -1), dir(0.2, -0.6, -1)}) {
+    const double a = f1.radiance(camera, d)[0], b = f3.radiance(camera, d)[0];
+    std::printf("  along (%5.2f, %5.2f, %5.2f): 1 cell / 3 cells %.4f\n", d.x(), d.y(), d.z(), a / b);
+    EXPECT_NEAR(a / b, 1.0, 0.03) << "looking along " << d.transpose() << ": 1 cell " << a << ", 3 cells " << b;
+  }
+}
