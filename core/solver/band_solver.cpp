@@ -16,10 +16,9 @@ constexpr double kSqrt4Pi = 3.5449077018110318;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Adds one light's first scattering (its direct beam's collisions, scattered
-// by the truncated phase function) to source (ncoef x voxels).
-// The first scattering of collided light, in the truncated phase function's
-// series: each moment of the directions it travelled times chi'_l. Light that
-// arrived along one direction gives Y_lm(direction); from every side, l = 0 only.
+// by the truncated phase function) to source (ncoef x voxels): each moment of
+// the directions the light travelled times chi'_l. Light that arrived along
+// one direction gives Y_lm(direction); from every side, l = 0 only.
 void add_first_scattering(const Context& ctx, const std::vector<double>& collided,
                           const std::vector<float>& directions, int moments, int nb, int band,
                           Eigen::MatrixXf& source) {

@@ -363,9 +363,8 @@ void load_light_sets(Context& ctx, const scene::SceneDesc& scene, const SolvedVo
   const scene::ObjectSet objects(scene);
   // load_direct splits the lamps' collisions only with periodic sides.
   const bool veiled_lamps = vol.world_split || vol.vehicle_split;
-  int order = 0;
-  for (const auto& m : ctx.media) order = std::max(order, m.sh_order);
-  const LoadOptions load_options{ctx.settings.rays_per_patch, veiled_lamps ? vol.veil_cells : -1, order};
+  const LoadOptions load_options{ctx.settings.rays_per_patch, veiled_lamps ? vol.veil_cells : -1,
+                                 ctx.settings.sh_order};
   auto make_set = [&](const scene::SceneDesc& sc, bool vehicle, bool sky) {
     LightSet set{load_direct(sc, ctx.grid, ctx.bounds, ctx.media, objects, load_options), vehicle, sky, {}, {}};
     // One entry per direct load: lamps and suns have one, the sky none. The
