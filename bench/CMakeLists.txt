@@ -33,25 +33,10 @@ add_executable(validate validate.cpp)
 target_link_libraries(validate PRIVATE murk::lightfield murk::solver murk::warnings)
 target_compile_definitions(validate PRIVATE MURK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(MURK_BUILD_TESTS)
-  # The slab problems the default preset meets today (thin slabs, Beer's law,
-  # a Lambertian bottom, the thick 1d and 1f, Henyey-Greenstein 3b and 13b), to
-  # 3 %, the flux target for default; those it misses (1e's layers, 3a's SH
-  # order) are measured in docs/validation.md.
-  add_test(NAME bench.validate_slabs_default
-           COMMAND validate --quality default --check 0.03
-                   --problems DISORT1a,DISORT1b,DISORT1c,DISORT1d,DISORT1f,DISORT3b,DISORT6b,DISORT6c,DISORT11a,DISORT12a,DISORT13b)
-  # At high, fluxes to 1 % and radiances to 3 %, its targets: every problem but
-  # 1b and 3a, whose reflected fluxes miss by 2.1 and 1.1 % (the thin slab's
-  # grazing light, and 3a's order; docs/validation.md) and whose radiances are
-  # checked alone. The thick slabs (32 optical depths, the multiple scattering
-  # rule's S16) are a test of their own, to run beside the rest.
-  add_test(NAME bench.validate_slabs_high
-           COMMAND validate --quality high --check 0.01 --check-radiance 0.03
-                   --problems DISORT1a,DISORT1c,DISORT1d,DISORT3b,DISORT6b,DISORT6c,DISORT11a,DISORT12a,DISORT13b)
-  add_test(NAME bench.validate_thick_slabs_high
-           COMMAND validate --quality high --check 0.01 --check-radiance 0.03 --problems DISORT1e,DISORT1f)
-  add_test(NAME bench.validate_radiances_high
-           COMMAND validate --quality high --check-radiance 0.03 --problems DISORT1b,DISORT3a)
+  # Every slab problem at default, fluxes to 3 % (its target for them), and at
+  # high, fluxes to 1 % and radiances to 3 % (docs/validation.md).
+  add_test(NAME bench.validate_slabs_default COMMAND validate --quality default --check 0.03)
+  add_test(NAME bench.validate_slabs_high COMMAND validate --quality high --check 0.01 --check-radiance 0.03)
   # Refined past the preset, the Henyey-Greenstein radiances converge (SH 15).
   add_test(NAME bench.validate_radiances_refined
            COMMAND validate --quality high --solver "sh_order: 15, directions: S16" --check-radiance 0.03

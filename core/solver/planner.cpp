@@ -103,6 +103,28 @@ void plan_directions(const scene::SceneDesc& scene, const scene::QualityPreset& 
   }
 }
 
+// A laterally uniform slab (plan_grid): its light varies with depth alone, and
+// each ordinate's light leaving a side comes back in at the other, so one
+// column holds all of it. The voxels a 3-D grid would have spent on its sides
+// go to layers instead (up to the grid's limit), and the directions to polar
+// angles: a product set with twice the level-symmetric set's polar levels,
+// because a slab's light changes fastest near the horizon (a grazing beam's
+// first scattering, a thin slab's glow) and it has no lateral ray effects to
+// spend azimuths on; and the fewest azimuths that carry the SH order (2L + 2,
+// a multiple of 4). docs/validation.md, the slab rule, has the measurements.
+void plan_slab(const scene::SceneDesc& scene, SolverSettings& s) {
+  if (!s.laterally_uniform) return;
+  if (!scene.solver.grid) {
+    const double voxels = double(s.grid[0]) * s.grid[1] * s.grid[2];
+    s.grid = {1, 1, std::clamp(static_cast<int>(voxels), s.grid[2], 1024)};
+  }
+  if (!scene.solver.quadrature && !scene.solver.sn_order) {
+    s.quadrature = scene::QuadratureKind::product;
+    s.polar = std::min(64, 2 * s.sn_order);
+    s.azimuthal = std::min(128, (2 * s.sh_order + 2 + 3) / 4 * 4);
+  }
+}
+
 }  // namespace
 
 SolverSettings resolve_settings(const scene::SceneDesc& scene) {
@@ -118,6 +140,7 @@ SolverSettings resolve_settings(const scene::SceneDesc& scene) {
   plan_grid(scene, preset, s);
   if (sv.grid) s.grid = *sv.grid;
   plan_directions(scene, preset, s);
+  plan_slab(scene, s);
   const Eigen::Vector3d size = scene.domain.size();
   for (int a = 0; a < 3; ++a)
     if (a == 2 || !s.laterally_uniform)
@@ -165,12 +188,26 @@ void report_directions(const SolverSettings& s, const scene::SolverDesc& sv, con
   report.decisions.push_back({"directions", why, effect});
 }
 
+// Why a slab solves one column (plan_slab).
+void report_slab(const SolverSettings& s, const scene::SolverDesc& sv, SolveReport& report) {
+  if (!s.laterally_uniform) return;
+  std::string effect = "one column of " + std::to_string(s.grid[2]) + " layers";
+  if (sv.grid) effect = "the scene's grid";
+  effect += sv.quadrature || sv.sn_order ? ", the scene's directions"
+                                         : ", directions spent on polar angles (" + std::to_string(s.polar) +
+                                               " polar x " + std::to_string(s.azimuthal) + " azimuthal)";
+  report.decisions.push_back(
+      {"slab", "periodic sides with nothing in the water that varies sideways: the light varies with depth alone",
+       effect});
+}
+
 }  // namespace
 
 void report_plan(const SolverSettings& settings, const scene::SolverDesc& solver, const std::string& quadrature,
                  SolveReport& report) {
   report_grid(settings, report);
   report_directions(settings, solver, quadrature, report);
+  report_slab(settings, solver, report);
 }
 
 }  // namespace murk::solver

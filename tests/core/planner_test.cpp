@@ -35,10 +35,45 @@ TEST(Planner, NoVoxelIsOpticallyDeeperThanThePresetsTarget) {
     const auto& preset = scene::quality_preset(scene::load_scene_string(slab(0.5, 2.0, q), "t").solver.quality);
     // 10 m deep: K' times the layer's depth, with 1e-9 for the rounding of the ceiling.
     EXPECT_LE(s.extinction_max * 10.0 / s.grid[2], preset.voxel_optical_depth + 1e-9) << q;
-    // A laterally uniform slab keeps the preset's sides: only depth is refined.
     EXPECT_TRUE(s.laterally_uniform) << q;
-    EXPECT_EQ(s.grid[0], std::lround(preset.grid_long_axis * 2.5 / 10.0)) << q;
   }
+}
+
+TEST(Planner, ALaterallyUniformSlabSolvesOneColumnWithPolarAnglesToSpare) {
+  for (const char* q : {"fast", "default", "high"}) {
+    const auto& preset = scene::quality_preset(scene::load_scene_string(slab(0.5, 2.0, q), "t").solver.quality);
+    const auto s = settings_of(slab(0.5, 2.0, q));
+    ASSERT_TRUE(s.laterally_uniform) << q;
+    EXPECT_EQ(s.grid[0], 1) << q;
+    EXPECT_EQ(s.grid[1], 1) << q;
+    // The 3-D grid's voxels go to its layers: its sides in proportion to the
+    // 10 m depth, times the layers the optical depth asks for.
+    const long side = std::lround(preset.grid_long_axis * 2.5 / 10.0);
+    const long layers = std::max<long>(preset.grid_long_axis, std::lround(std::ceil(s.extinction_max * 10.0 / preset.voxel_optical_depth)));
+    EXPECT_EQ(s.grid[2], std::min<long>(1024, side * side * layers)) << q;
+    EXPECT_EQ(s.quadrature, scene::QuadratureKind::product) << q;
+    EXPECT_EQ(s.polar, 2 * s.sn_order) << q << ": twice the level-symmetric set's polar levels";
+    EXPECT_GE(s.azimuthal / 2 - 1, s.sh_order) << q << ": the azimuths carry the SH order";
+    EXPECT_LT((s.azimuthal - 4) / 2 - 1, s.sh_order) << q << ": and no more than it needs";
+  }
+}
+
+TEST(Planner, TheSlabRuleLeavesTheScenesOwnGridAndDirections) {
+  const auto s = settings_of(slab(0.5, 2.0, "high, grid: [4, 4, 100], directions: S12"));
+  EXPECT_TRUE(s.laterally_uniform);
+  EXPECT_EQ(s.grid, (std::array<int, 3>{4, 4, 100}));
+  EXPECT_EQ(s.quadrature, scene::QuadratureKind::level_symmetric);
+  EXPECT_EQ(s.sn_order, 12);
+}
+
+TEST(Planner, ALampMakesTheSlabThreeDimensional) {
+  std::string yaml = slab(0.5, 2.0, "default");
+  const std::string lights = "lights:\n";
+  yaml.insert(yaml.find(lights) + lights.size(), "  - {type: point, position: [1.25, 1.25, 5], power_w: 10}\n");
+  const auto s = settings_of(yaml);
+  EXPECT_FALSE(s.laterally_uniform);
+  EXPECT_GT(s.grid[0], 1);
+  EXPECT_EQ(s.quadrature, scene::QuadratureKind::level_symmetric);
 }
 
 TEST(Planner, MostlyMultiplyScatteredLightGetsMoreDirectionsAndAHigherOrder) {
@@ -113,14 +148,17 @@ TEST(Planner, TheRuleStaysWithinThePresetsWorkPerSweep) {
 
 TEST(Planner, TheRulesGridIsPlannedAtTheRulesOrder) {
   const scene::QualityPreset& high = scene::quality_preset(scene::Quality::high);
-  // c = 1 1/m over 10 m at albedo 0.95: the layers follow K', which grows with the order.
-  const auto rule = settings_of(slab(0.05, 0.95, "high"));
+  // c = 1 1/m over 10 m at albedo 0.95, open sides (a 3-D grid, whose layers
+  // the slab rule does not set): the layers follow K', which grows with the order.
+  const auto open = [](std::string yaml) { return yaml.replace(yaml.find("periodic"), 8, "open"); };
+  const auto rule = settings_of(open(slab(0.05, 0.95, "high")));
+  ASSERT_FALSE(rule.laterally_uniform);
   ASSERT_TRUE(rule.diffuse);
   ASSERT_EQ(rule.sh_order, high.diffuse_sh_order);
-  const auto set = settings_of(slab(0.05, 0.95, "high, sh_order: " + std::to_string(high.diffuse_sh_order)));
+  const auto set = settings_of(open(slab(0.05, 0.95, "high, sh_order: " + std::to_string(high.diffuse_sh_order))));
   EXPECT_NEAR(rule.extinction_max, set.extinction_max, 1e-12) << "K' at the order the solve uses";
   EXPECT_EQ(rule.grid[2], set.grid[2]);
   EXPECT_LE(rule.voxel_optical_depth, high.voxel_optical_depth + 1e-9);
-  const auto preset_order = settings_of(slab(0.05, 0.95, "high, sh_order: " + std::to_string(high.sh_order)));
+  const auto preset_order = settings_of(open(slab(0.05, 0.95, "high, sh_order: " + std::to_string(high.sh_order))));
   EXPECT_GT(rule.grid[2], preset_order.grid[2]) << "a higher order cuts less of the peak: more layers";
 }
