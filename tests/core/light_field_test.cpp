@@ -285,3 +285,34 @@ solver: {quality: fast}
   EXPECT_EQ(stop.end, lightfield::RayEnd::none);
   EXPECT_TRUE(std::isfinite(l[0]));
 }
+
+TEST(LightField, ASlabsOneColumnSeesWhatItsThreeDimensionalGridSees) {
+  // The slab rule solves a laterally uniform slab in one column. A 3-D grid
+  // with the same layers and directions must see the same light anywhere in
+  // the box, looking anywhere: the columns it adds hold nothing new.
+  const std::string slab = R"(
+spectrum: {bands: [500]}
+domain: {size: [3, 2, 6], lateral: periodic, top: water_surface, bottom: seabed}
+water: {absorption: 0.1, scattering: 0.4, phase: {type: henyey_greenstein, g: 0.6}}
+seabed: {albedo: 0.4}
+lights:
+  - {type: sun, zenith_deg: 30, azimuth_deg: 40, irradiance: 1.5}
+  - {type: sky, radiance: 0.05}
+)";
+  const solver::SolvedVolume one = solve_text(slab + "solver: {quality: default}\n");
+  ASSERT_EQ(one.grid.nx, 1);
+  ASSERT_EQ(one.grid.ny, 1);
+  const std::string layers = std::to_string(one.grid.nz);
+  const solver::SolvedVolume grid = solve_text(
+      slab + "solver: {quality: default, grid: [6, 4, " + layers + "], directions: {polar: 16, azimuthal: 8}}\n");
+  const lightfield::LightField f1(one), f3(grid);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.4, 0.3, 5.0), Eigen::Vector3d(2.1, 1.7, 3.0),
+                                   Eigen::Vector3d(1.5, 1.0, 0.6)})
+    for (const Eigen::Vector3d& d : {dir(0, 0, -1), dir(1, 0.3, -1), dir(0, 0, 1), dir(-1, 0.5, 0.4), dir(1, 1, 0.05)}) {
+      const double a = f1.radiance(p, d)[0], b = f3.radiance(p, d)[0];
+      // The positive closure's depth weights see the lateral crossing rates,
+      // which in this slab's thin voxels move them little (measured 2e-5; in
+      // 1e's thick ones, 0.5 points: docs/validation.md, the slab rule).
+      EXPECT_NEAR(a / b, 1.0, 1e-3) << "at " << p.transpose() << " from " << d.transpose();
+    }
+}
