@@ -6,10 +6,13 @@
 
 #include "murk/core/scene/quality.h"
 #include "murk/core/solver/medium.h"
+#include "murk/core/solver/quadrature.h"
 
 namespace murk::solver {
 
 namespace {
+
+constexpr int kMaxAxisVoxels = 1024;  // the scene loader's limit on solver.grid
 
 std::string fmt(double v, int precision = 3) {
   std::ostringstream os;
@@ -72,7 +75,7 @@ void plan_grid(const scene::SceneDesc& scene, const scene::QualityPreset& preset
   const double shrink = product > preset.max_voxels ? std::cbrt(preset.max_voxels / product) : 1.0;
   s.grid_budget_bound = shrink < 1.0;
   for (int a = 0; a < 3; ++a)
-    s.grid[a] = std::clamp(static_cast<int>(std::max<double>(base[a], std::floor(want[a] * shrink))), 1, 1024);
+    s.grid[a] = std::clamp(static_cast<int>(std::max<double>(base[a], std::floor(want[a] * shrink))), 1, kMaxAxisVoxels);
 }
 
 // Level-symmetric S_N has N (N + 2) ordinates.
@@ -116,12 +119,12 @@ void plan_slab(const scene::SceneDesc& scene, SolverSettings& s) {
   if (!s.laterally_uniform) return;
   if (!scene.solver.grid) {
     const double voxels = double(s.grid[0]) * s.grid[1] * s.grid[2];
-    s.grid = {1, 1, std::clamp(static_cast<int>(voxels), s.grid[2], 1024)};
+    s.grid = {1, 1, std::clamp(static_cast<int>(voxels), s.grid[2], kMaxAxisVoxels)};
   }
   if (!scene.solver.quadrature && !scene.solver.sn_order) {
     s.quadrature = scene::QuadratureKind::product;
     s.polar = std::min(64, 2 * s.sn_order);
-    s.azimuthal = std::min(128, (2 * s.sh_order + 2 + 3) / 4 * 4);
+    s.azimuthal = std::min(128, product_set_azimuths(s.sh_order));
   }
 }
 

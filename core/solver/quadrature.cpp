@@ -1,5 +1,6 @@
 #include "murk/core/solver/quadrature.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -84,5 +85,9 @@ Quadrature level_symmetric(int n) {
   throw std::invalid_argument("level-symmetric S" + std::to_string(n) +
                               ": N must be one of 2, 4, ..., 16");
 }
+
+int product_set_sh_order(int polar, int azimuthal) { return std::min(polar - 1, azimuthal / 2 - 1); }
+
+int product_set_azimuths(int sh_order) { return (2 * sh_order + 2 + 3) / 4 * 4; }
 
 }  // namespace murk::solver

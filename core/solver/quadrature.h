@@ -46,4 +46,10 @@ Quadrature product_set(int polar, int azimuthal);
 // glow) are exact or nearly, where full-range nodes are not (docs/validation.md).
 Quadrature half_range_product_set(int polar, int azimuthal);
 
+// The highest SH order a product set carries: a harmonic of degree l needs
+// more than l polar nodes, and one of order m more than 2 m azimuths.
+int product_set_sh_order(int polar, int azimuthal);
+// The fewest azimuths (a multiple of 4) that carry SH order `sh_order`.
+int product_set_azimuths(int sh_order);
+
 }  // namespace murk::solver

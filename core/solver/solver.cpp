@@ -259,7 +259,7 @@ void set_up(Context& ctx, const scene::SceneDesc& scene, const SolverSettings& s
   // The SH order the quadrature can carry.
   const int max_order = settings.quadrature == scene::QuadratureKind::level_symmetric
                             ? std::max(1, settings.sn_order - 1)
-                            : std::max(1, std::min(settings.polar - 1, settings.azimuthal / 2 - 1));
+                            : std::max(1, product_set_sh_order(settings.polar, settings.azimuthal));
   if (ctx.settings.sh_order > max_order) {
     report.decisions.push_back({"sh_order",
                                 "order " + std::to_string(settings.sh_order) + " needs more than " +

@@ -81,3 +81,12 @@ TEST(Quadrature, HalfRangeSetIntegratesEachHemisphereExactly) {
   const double e_down = full.integrate([](const Eigen::Vector3d& w) { return w.z() > 0 ? w.z() : 0.0; });
   EXPECT_GT(std::abs(e_down / M_PI - 1.0), 1e-3) << "full-range Gauss-Legendre is exact for a uniform sky's flux";
 }
+
+TEST(Quadrature, TheFewestAzimuthsCarryTheOrder) {
+  for (int l = 0; l <= 15; ++l) {
+    const int az = product_set_azimuths(l);
+    EXPECT_EQ(az % 4, 0) << l;
+    EXPECT_GE(product_set_sh_order(64, az), l) << l << ": " << az << " azimuths";
+    EXPECT_LT(product_set_sh_order(64, az - 4), l) << l << ": " << az - 4 << " would do";
+  }
+}
