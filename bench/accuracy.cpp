@@ -4,10 +4,14 @@
 // reference of the same frame, seabed and mid-water probe, the errors
 // corrected for the reference's own noise.
 //   accuracy [--seeds FIRST-LAST] [--quality fast,default,high] [--solver "KEY: VALUE, ..."]
-//            [--reference-seconds S | --reference-paths N] [--probe-paths N] [--out DIR]
-//            [--check FRAME,IRRADIANCE] [--print] [--keep-noisy]
+//            [--reference-seconds S | --reference-paths N] [--retry-seconds S2] [--probe-paths N]
+//            [--out DIR] [--check FRAME,IRRADIANCE] [--print]
+// --retry-seconds: a frame reference noisier than the limit at S seconds is traced again, for
+// up to S2 (the same estimator, more paths; retrace_noisy_frame), so that scenes where paths
+// rarely find the light are judged rather than left out.
 // --print: the seeds' scene texts (to reproduce one with murk solve / reference).
-// --keep-noisy: also measure the scenes left out for a noisy frame reference, into the CSV only.
+// Every scene is measured; a frame, seabed or probe whose reference's relative standard error is
+// above 5 % does not judge the DOM (its error is NaN in the CSV, left out of the summary).
 // MURK_ACCURACY_PIXELS=1 prints each lattice pixel's DOM / reference ratio (where a frame errs),
 // then the cable's pixels;
 // MURK_ACCURACY_WINDOW=x0,y0,x1,y1,step takes the reference at that window's pixels instead (not
@@ -26,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -55,18 +60,15 @@ struct Options {
   std::vector<std::string> qualities = {"fast", "default", "high"};
   std::string overrides;
   double reference_seconds = 8.0;
+  double retry_seconds = 0.0;  // the most a frame reference too noisy at reference_seconds may take again
   int reference_paths = 0;  // > 0: this many paths per pixel, not a time budget (the same on every machine)
   long long probe_paths = 400000;
   std::string out_dir = "accuracy_out";
   double check_frame = 0.0, check_irradiance = 0.0;
   bool print_scenes = false;  // --print: write each seed's scene text and stop
-  // A reference noisier than this (relative standard error of its frame) does
-  // not judge the DOM: its scene is listed and left out of the figures.
+  // A reference noisier than this (relative standard error of a frame, or of
+  // a scene's seabed or probe values) does not judge the DOM on that quantity.
   double max_reference_stderr = 0.05;
-  // --keep-noisy: measure the scenes whose frame reference is too noisy too, and
-  // write them to the CSV (with their reference_stderr) but not to the summary:
-  // their seabed and probe references are sharp (high albedo, say).
-  bool keep_noisy = false;
 };
 
 constexpr int kReferenceBand = 1;  // 500 nm, the middle of the scene's three bands
@@ -122,6 +124,36 @@ void trace_points(const scene::SceneDesc& s, const Options& o, bench::Reference&
   ref.probe_seconds = since(t0);
 }
 
+// A frame reference noisier than the limit is traced again, first for the
+// budget its noise says brings it to 0.9 of the limit (noise falls as the
+// square root of the paths; the budget in doublings of the first), then for
+// twice that while still too noisy (rare bright paths make a reference's
+// noise heavy-tailed), up to --retry-seconds. A reference still too noisy
+// leaves its frame out.
+void retrace_noisy_frame(const bench::RandomScene& rs, const scene::SceneDesc& s, const scene::ObjectSet& objects,
+                         const Options& o, bench::Reference& ref) {
+  const double first_se = ref.frame.relative_stderr();
+  if (!(first_se > o.max_reference_stderr)) return;
+  const double needed = o.reference_seconds * std::pow(first_se / (0.9 * o.max_reference_stderr), 2.0);
+  double budget = o.reference_seconds;
+  while (budget < needed) budget *= 2.0;
+  for (; budget <= o.retry_seconds && ref.frame.relative_stderr() > o.max_reference_stderr; budget *= 2.0) {
+    Options longer = o;
+    longer.reference_seconds = budget;
+    const std::string cache = cache_stem(rs, longer) + ".bin";
+    bench::Reference again;
+    if (!bench::load_cache(cache, again)) {
+      std::fprintf(stderr, "seed %llu: reference s.e. %.3f; tracing it again for %g s\n",
+                   static_cast<unsigned long long>(rs.seed), ref.frame.relative_stderr(), budget);
+      trace_frame(rs, s, objects, longer, again);
+      bench::save_cache(cache, again);
+    }
+    ref.frame = std::move(again.frame);
+    ref.lattice_pixels = again.lattice_pixels;
+    ref.frame_budget_s = budget;
+  }
+}
+
 bench::Reference make_reference(const bench::RandomScene& rs, const scene::SceneDesc& s, const Options& o) {
   bench::Reference ref;
   const bool window = std::getenv("MURK_ACCURACY_WINDOW") != nullptr;
@@ -145,13 +177,15 @@ bench::Reference make_reference(const bench::RandomScene& rs, const scene::Scene
     bench::save_points_cache(points_cache, ref);
   }
   if (!have_frame && !window) bench::save_cache(frame_cache, ref);
+  ref.frame_budget_s = o.reference_paths > 0 ? ref.frame.seconds : o.reference_seconds;
+  if (!window && o.reference_paths == 0) retrace_noisy_frame(rs, s, objects, o, ref);
   return ref;
 }
 
 struct Row {
   std::uint64_t seed = 0;
   std::string quality, summary, settings;
-  double solve_s = 0.0, render_s = 0.0, reference_stderr = 0.0;
+  double solve_s = 0.0, render_s = 0.0, reference_stderr = 0.0, reference_s = 0.0;
   bench::Errors err;
   lightfield::ErrorEstimate estimate;  // the solve's own error estimate, over the domain
   lightfield::ErrorEstimate local;     // the same at the points the reference measures
@@ -229,6 +263,7 @@ Row measure(const bench::RandomScene& rs, const std::string& quality, const benc
     }
   }
   r.reference_stderr = ref.frame.relative_stderr();
+  r.reference_s = ref.frame_budget_s;
   return r;
 }
 
@@ -254,19 +289,19 @@ Options parse(int argc, char** argv) {
     } else if (a == "--quality" && v) o.qualities = split(argv[++i]);
     else if (a == "--solver" && v) o.overrides = argv[++i];
     else if (a == "--reference-seconds" && v) o.reference_seconds = std::atof(argv[++i]);
+    else if (a == "--retry-seconds" && v) o.retry_seconds = std::atof(argv[++i]);
     else if (a == "--probe-paths" && v) o.probe_paths = std::atoll(argv[++i]);
     else if (a == "--reference-paths" && v) o.reference_paths = std::atoi(argv[++i]);
     else if (a == "--out" && v) o.out_dir = argv[++i];
     else if (a == "--print") o.print_scenes = true;
-    else if (a == "--keep-noisy") o.keep_noisy = true;
     else if (a == "--check" && v) {
       const auto l = split(argv[++i]);
       o.check_frame = std::stod(l.at(0));
       o.check_irradiance = std::stod(l.at(l.size() > 1 ? 1 : 0));
     } else {
       std::cerr << "usage: accuracy [--seeds FIRST-LAST] [--quality fast,default,high] [--solver \"K: V\"]\n"
-                   "                [--reference-seconds S | --reference-paths N] [--probe-paths N] [--out DIR]\n"
-                   "                [--check FRAME,IRR] [--print]\n";
+                   "                [--reference-seconds S | --reference-paths N] [--retry-seconds S2]\n"
+                   "                [--probe-paths N] [--out DIR] [--check FRAME,IRR] [--print]\n";
       std::exit(2);
     }
   }
@@ -283,10 +318,16 @@ void write_summary(const std::vector<Row>& rows, const Options& o, std::ostream&
       for (const auto& r : rows) {
         if (r.quality != q) continue;
         const double e = what[0] == 'f' ? r.err.frame : what[0] == 's' ? r.err.seabed : r.err.probe;
+        if (!std::isfinite(e)) continue;  // a noisy reference: not judged
         v.push_back(e);
-        if (std::isfinite(e) && e > worst) worst = e, worst_seed = r.seed;
+        if (e > worst) worst = e, worst_seed = r.seed;
       }
       char line[256];
+      if (v.empty()) {
+        std::snprintf(line, sizeof line, "| %s | 0 | %s | | | | |\n", q.c_str(), what);
+        md << line;
+        continue;
+      }
       std::snprintf(line, sizeof line, "| %s | %zu | %s | %.1f %% | %.1f %% | %.1f %% | %llu |\n", q.c_str(), v.size(),
                     what, 100 * percentile(v, 0.5), 100 * percentile(v, 0.95), 100 * worst,
                     static_cast<unsigned long long>(worst_seed));
@@ -295,11 +336,18 @@ void write_summary(const std::vector<Row>& rows, const Options& o, std::ostream&
   }
 }
 
+// A quantity whose reference is noisier than the limit does not judge the
+// DOM: its error becomes NaN (the raw error stays), and the scene is listed.
+bool leave_out_noisy(double reference_se, double limit, double& error) {
+  if (reference_se <= limit) return false;
+  error = std::numeric_limits<double>::quiet_NaN();
+  return true;
+}
+
 int run(const Options& o) {
   std::filesystem::create_directories(o.out_dir + "/cache");
   std::vector<Row> rows;
-  std::vector<std::uint64_t> left_out;
-  std::vector<Row> noisy_rows;  // --keep-noisy: in the CSV, not the summary
+  std::vector<std::uint64_t> left_out[3];  // frame, seabed, probe
   bool failed = false;
   for (std::uint64_t seed = o.first; seed <= o.last; ++seed) {
     const bench::RandomScene rs = bench::random_scene(seed, "default");
@@ -311,44 +359,50 @@ int run(const Options& o) {
     const bench::Reference ref = make_reference(rs, base, o);
     std::fprintf(stderr, "seed %llu: %s; reference s.e. %.3f\n", static_cast<unsigned long long>(seed),
                  rs.summary.c_str(), ref.frame.relative_stderr());
-    const bool noisy = ref.frame.relative_stderr() > o.max_reference_stderr;
-    if (noisy) {
-      std::fprintf(stderr, "  left out: the reference's relative standard error is above %.2f\n",
-                   o.max_reference_stderr);
-      left_out.push_back(seed);
-      if (!o.keep_noisy) continue;
-    }
+    bool noisy[3] = {false, false, false};
     for (const auto& q : o.qualities) {
-      const Row r = measure(rs, q, ref, base, o);
+      Row r = measure(rs, q, ref, base, o);
+      noisy[0] = leave_out_noisy(ref.frame.relative_stderr(), o.max_reference_stderr, r.err.frame);
+      noisy[1] = leave_out_noisy(r.err.seabed_se, o.max_reference_stderr, r.err.seabed);
+      noisy[2] = leave_out_noisy(r.err.probe_se, o.max_reference_stderr, r.err.probe);
       std::fprintf(stderr, "  %-8s %-28s solve %7.2f s  render %6.2f s  frame %6.3f (raw %6.3f)  seabed %6.3f  probe %6.3f\n",
                    q.c_str(), r.settings.c_str(), r.solve_s, r.render_s, r.err.frame, r.err.frame_raw, r.err.seabed, r.err.probe);
-      if (!noisy && o.check_frame > 0 && (r.err.frame > o.check_frame || r.err.seabed > o.check_irradiance ||
+      // NaN (a noisy reference) never exceeds a limit.
+      if (o.check_frame > 0 && (r.err.frame > o.check_frame || r.err.seabed > o.check_irradiance ||
                                 r.err.probe > o.check_irradiance)) {
         std::fprintf(stderr, "  FAIL: seed %llu at %s above the limits (frame %.3f, irradiance %.3f)\n",
                      static_cast<unsigned long long>(seed), q.c_str(), o.check_frame, o.check_irradiance);
         failed = true;
       }
-      (noisy ? noisy_rows : rows).push_back(r);
+      rows.push_back(r);
     }
+    for (int k = 0; k < 3; ++k)
+      if (noisy[k]) left_out[k].push_back(seed);
+    if (noisy[0])
+      std::fprintf(stderr, "  frame left out: the reference's relative standard error is above %.2f\n",
+                   o.max_reference_stderr);
   }
   std::ofstream csv(o.out_dir + "/accuracy.csv");
   csv << "seed,quality,settings,solve_s,render_s,frame_error,frame_error_raw,frame_bias,seabed_error,probe_error,probe_error_raw,"
          "reference_stderr,estimate_grid_seabed,estimate_grid_water,estimate_directions_seabed,estimate_directions_water,"
-         "local_grid_seabed,local_grid_water,local_directions_seabed,local_directions_water,scene\n";
-  for (const std::vector<Row>* set : {&rows, &noisy_rows})
-    for (const auto& r : *set)
-      csv << r.seed << ',' << r.quality << ',' << r.settings << ',' << r.solve_s << ',' << r.render_s << ','
-          << r.err.frame << ',' << r.err.frame_raw << ',' << r.err.frame_bias << ',' << r.err.seabed << ','
-          << r.err.probe << ',' << r.err.probe_raw << ',' << r.reference_stderr << ',' << r.estimate.grid_seabed << ','
-          << r.estimate.grid_water << ',' << r.estimate.directions_seabed << ',' << r.estimate.directions_water << ','
-          << r.local.grid_seabed << ',' << r.local.grid_water << ',' << r.local.directions_seabed << ','
-          << r.local.directions_water << ",\"" << r.summary << "\"\n";
+         "local_grid_seabed,local_grid_water,local_directions_seabed,local_directions_water,seabed_stderr,probe_stderr,reference_seconds,scene\n";
+  for (const auto& r : rows)
+    csv << r.seed << ',' << r.quality << ',' << r.settings << ',' << r.solve_s << ',' << r.render_s << ','
+        << r.err.frame << ',' << r.err.frame_raw << ',' << r.err.frame_bias << ',' << r.err.seabed << ','
+        << r.err.probe << ',' << r.err.probe_raw << ',' << r.reference_stderr << ',' << r.estimate.grid_seabed << ','
+        << r.estimate.grid_water << ',' << r.estimate.directions_seabed << ',' << r.estimate.directions_water << ','
+        << r.local.grid_seabed << ',' << r.local.grid_water << ',' << r.local.directions_seabed << ','
+        << r.local.directions_water << ',' << r.err.seabed_se << ',' << r.err.probe_se << ',' << r.reference_s << ",\"" << r.summary
+        << "\"\n";
   if (o.print_scenes) return 0;
   std::ofstream md(o.out_dir + "/accuracy.md");
   for (std::ostream* out : {static_cast<std::ostream*>(&md), static_cast<std::ostream*>(&std::cout)}) {
     write_summary(rows, o, *out);
-    *out << "\nLeft out (reference too noisy): " << left_out.size() << " scene(s)";
-    for (auto s : left_out) *out << ' ' << s;
+    const char* what[3] = {"frames", "seabed E_d", "probe E_d, E_u"};
+    for (int k = 0; k < 3; ++k) {
+      *out << "\nLeft out of the " << what[k] << " (reference too noisy): " << left_out[k].size() << " scene(s)";
+      for (auto s : left_out[k]) *out << ' ' << s;
+    }
     *out << "\n";
   }
   return failed ? 1 : 0;

@@ -5,7 +5,8 @@
 
 Needs Debian's python3-matplotlib (scripts/install-deps.sh installs it).
 One panel per quantity (frame, seabed E_d, probe E_d and E_u): for each preset,
-the share of the judged scenes whose error (less the reference's noise) is at
+the share of the judged scenes (those whose reference for that quantity
+has a relative standard error of at most 5 %; the CSV writes nan for the rest) whose error (less the reference's noise) is at
 most x, with the preset's target dashed and its 95th percentile marked.
 Errors below 0.1 % are drawn at 0.1 % (the log axis has no zero).
 """
@@ -52,7 +53,8 @@ def main(src, dst):
         ax.set_ylim(0.0, 1.02)
         ax.axhline(0.95, color="grey", linewidth=0.5)
         ax.set_xlabel(f"{label} error (relative RMS, less the reference's noise)")
-        ax.set_title(f"{label}, {len([r for r in rows if r['quality'] == 'default'])} scenes")
+        judged = [r for r in rows if r["quality"] == "default" and r[column] != "nan"]
+        ax.set_title(f"{label}, {len(judged)} scenes")
         ax.legend(fontsize=8, loc="lower right")
         ax.grid(True, which="both", linewidth=0.3)
     axes[0].set_ylabel("share of scenes with at most this error")

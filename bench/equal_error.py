@@ -7,10 +7,12 @@ For each scene and preset: how long murk's reference path tracer would need
 for a whole 320 x 240 frame with the DOM's frame error, against the DOM's
 solve plus render. The reference traced the scene's lattice (16 x 12 pixels,
 plus the cable's, taken as 192: that may overstate its time by up to 1.5x)
-in one band for REFERENCE_SECONDS, reaching relative standard error se; its
+in one band for its budget (the CSV's reference_seconds: 8 s, more where 8 s
+left it too noisy), reaching relative standard error se; its
 error falls as 1 / sqrt(time), and its relative standard error is the same
 measure as the frame error (RMS over pixels over RMS radiance). So it needs
-REFERENCE_SECONDS * (pixels / 192) * (se / e)^2 for error e. Errors below
+budget * (pixels / 192) * (se / e)^2 for error e. Scenes whose frame is not
+judged (frame_error nan: the reference too noisy) are left out. Errors below
 0.5 % are taken as 0.5 % (the reference's noise is subtracted from them, and
 smaller values are not resolved). The DOM's time covers three bands on two
 threads; the reference's is one band on one thread.
@@ -19,7 +21,6 @@ import csv
 import statistics
 import sys
 
-REFERENCE_SECONDS = 8.0
 FRAME_PIXELS, REFERENCE_PIXELS = 320 * 240, 16 * 12
 FLOOR = 0.005
 
@@ -32,10 +33,10 @@ def main(path):
     for quality in ("fast", "default", "high"):
         runs = []
         for r in rows:
-            if r["quality"] != quality:
+            if r["quality"] != quality or r["frame_error"] == "nan":
                 continue
             error = max(float(r["frame_error"]), FLOOR)
-            monte_carlo = (REFERENCE_SECONDS * FRAME_PIXELS / REFERENCE_PIXELS
+            monte_carlo = (float(r["reference_seconds"]) * FRAME_PIXELS / REFERENCE_PIXELS
                            * (float(r["reference_stderr"]) / error) ** 2)
             dom = float(r["solve_s"]) + float(r["render_s"])
             runs.append((monte_carlo / dom, monte_carlo, dom, r["seed"]))

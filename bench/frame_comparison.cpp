@@ -65,6 +65,7 @@ ErrorSum point_errors(const std::vector<double>& dom, const std::vector<double>&
 
 double ErrorSum::corrected() const { return r2 > 0 ? std::sqrt(std::max(0.0, d2 - s2) / r2) : 0.0; }
 double ErrorSum::raw() const { return r2 > 0 ? std::sqrt(d2 / r2) : 0.0; }
+double ErrorSum::relative_stderr() const { return r2 > 0 ? std::sqrt(s2 / r2) : 0.0; }
 
 bool load_cache(const std::string& path, Reference& r) {
   std::ifstream in(path, std::ios::binary);
@@ -238,6 +239,7 @@ Errors compare(const Reference& ref, const spectral::Wavelengths& ref_wl, const 
                                     dom_wl, ref_wl);
   e.seabed = bed.corrected();
   e.seabed_raw = bed.raw();
+  e.seabed_se = bed.relative_stderr();
   if (ref.probe_points.empty()) {
     e.probe = e.probe_raw = std::numeric_limits<double>::quiet_NaN();
   } else {
@@ -245,6 +247,7 @@ Errors compare(const Reference& ref, const spectral::Wavelengths& ref_wl, const 
                                         dom_wl, ref_wl);
     e.probe = probe.corrected();
     e.probe_raw = probe.raw();
+    e.probe_se = probe.relative_stderr();
   }
   return e;
 }

@@ -21,6 +21,7 @@ namespace murk::bench {
 // the cable's), and irradiances at points.
 struct Reference {
   reference::ReferenceFrame frame;
+  double frame_budget_s = 0.0;  // the time the frame's paths were chosen for (not cached)
   int lattice_pixels = 0;
   std::vector<Eigen::Vector3d> seabed_points;
   std::vector<double> seabed_e, seabed_se;  // E_d and its standard error per point and band
@@ -70,6 +71,8 @@ struct Errors {
   double frame = 0.0, frame_raw = 0.0, frame_bias = 0.0, seabed = 0.0, seabed_raw = 0.0, contrast = 0.0,
          contrast_ref = 0.0, contrast_se = 0.0;
   double probe = 0.0, probe_raw = 0.0;  // mid-water E_d and E_u, when the reference has probes
+  // The points' references' own relative standard errors (RMS over their values).
+  double seabed_se = 0.0, probe_se = 0.0;
 };
 
 // The DOM's values at the reference's points, per point and band (probes: E_d
@@ -94,6 +97,7 @@ struct ErrorSum {
   }
   double corrected() const;
   double raw() const;
+  double relative_stderr() const;
 };
 
 }  // namespace murk::bench
