@@ -1,7 +1,8 @@
 // The veiled lamps' first scattering along a ray, for the field's pose: the
 // vehicle lamps in a split volume (the backscatter veil), the world lamps with
 // world_split. LightField::add_lamp_veil gives what a camera sees (exact phase
-// functions); veil_into, for probe(), integrates it with the truncated ones.
+// functions); veil_into, for probe(), integrates it with the exact ones less
+// their delta-M peak.
 
 #include <algorithm>
 #include <array>
@@ -339,7 +340,7 @@ void add_veil(const LightField::Shared& sh, const LightField::Pose& pose, const 
               const TauTrack& track, InScattered into, VeilQuery query) {
   if (!query.lamp) add_sun_veil(sh, pose, ray, into, query.phase);
   if (pose.veil_lamps.empty()) return;
-  const float* table = query.phase == VeilPhase::truncated ? sh.phase_truncated.data() : sh.phase.data();
+  const float* table = query.phase == VeilPhase::irradiance ? sh.phase_no_peak.data() : sh.phase.data();
   const VeilIntegrator veil{sh, pose, table, query};
   if (sh.uniform)
     veil.add<true>(ray.p, ray.d, ray.t, nullptr, into);
@@ -402,7 +403,7 @@ void LightField::veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from
   const RayStop stop = objects ? trace(p, from) : trace_water(p, from);
   TauTrack& track = ray_track;
   track_ray(s, p, from, stop.t, track);
-  add_veil(s, *pose_, {p, from, stop.t}, track, {out, nullptr}, {VeilPhase::truncated, lamp, copy, -1, {}});
+  add_veil(s, *pose_, {p, from, stop.t}, track, {out, nullptr}, {VeilPhase::irradiance, lamp, copy, -1, {}});
   // What the water surface reflects down along -from came up along its mirror.
   if (stop.end != RayEnd::top || !s.bounds.water_surface || depth >= 3) return;
   const auto r =

@@ -252,14 +252,16 @@ struct LightField::Shared {
   std::vector<float> phase;
   // The same layout for the phase functions the solve scattered with: delta-M
   // truncated to the SH order, sum over l <= L of (2l + 1) / 4pi (chi_l - f) P_l,
-  // on the unscaled b (so mixtures of kinds add). Irradiances use it: the
-  // truncated peak already travels with the direct beams. It rings below zero
-  // in places; irradiances integrate it unclamped, as the solve's moments are.
-  std::vector<float> phase_truncated;
+  // on the unscaled b. Irradiances scatter the sun's beam with it
+  // (VeilPhase::irradiance). It rings below zero in places; irradiances
+  // integrate it unclamped, as the solve's moments are.
+  std::vector<float> phase_series;
   // The same layout for the exact ones less their delta-M forward peak
-  // (optics::DeltaMPeak::rest): what the veil of a lamp that a frame draws as
-  // a blurred point scatters with, for the drawn share (LightField::LampImage).
-  // Equal to `phase` without delta-M.
+  // (optics::DeltaMPeak::rest), on the unscaled b (so mixtures of kinds add):
+  // what irradiances scatter a lamp's light with, since the cut peak already
+  // travels with the direct beams, and what the veil of a lamp that a frame
+  // draws as a blurred point scatters with, for the drawn share
+  // (LightField::LampImage). Equal to `phase` without delta-M.
   std::vector<float> phase_no_peak;
   // With sun_split: the base water's forward peak spread by n scatterings in
   // it, f times optics::peak_convolutions, [n - 2][entry][stride] for
@@ -352,10 +354,15 @@ struct InScattered {
 
 // The phase functions a veil integral uses: the exact ones (what a camera
 // sees), the exact ones less the share of their forward peak a frame draws
-// as points (VeilQuery::drawn), or the delta-M truncated ones the solve
-// scattered with (irradiances: the cut peak already travels with the direct
-// beams).
-enum class VeilPhase { exact, no_peak, truncated };
+// as points (VeilQuery::drawn), or what irradiances scatter with, the cut
+// peak already travelling with the direct beams: a lamp's light with the
+// exact ones less their delta-M peak, since a lamp's lit water subtends a
+// few scattering angles from a point and the solve's truncated series is not
+// the water's phase function at any one of them (Fournier-Forand at SH order
+// 3 sends 1.3 times the light out of a spot's cone); the sun's with the
+// series, whose plane beam is integrated over whole hemispheres of angles,
+// consistently with the solve's higher orders (docs/solver.md).
+enum class VeilPhase { exact, no_peak, irradiance };
 
 // Which veil a ray gathers: with which phase functions, and from every veil
 // lamp or from one.

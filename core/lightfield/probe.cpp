@@ -54,9 +54,9 @@ ProbeResult LightField::probe(const Eigen::Vector3d& p,
     if (periodic && !pose_->veil_lamps.empty()) {
       detail::track_ray(s, p, o.omega, stop.t, detail::ray_track);
       detail::add_veil(s, *pose_, {p, o.omega, stop.t}, detail::ray_track, {l, nullptr},
-                       {detail::VeilPhase::truncated, std::nullopt, std::nullopt, near, {}});
+                       {detail::VeilPhase::irradiance, std::nullopt, std::nullopt, near, {}});
     } else {
-      detail::add_sun_veil(s, *pose_, {p, o.omega, stop.t}, {l, nullptr}, detail::VeilPhase::truncated);
+      detail::add_sun_veil(s, *pose_, {p, o.omega, stop.t}, {l, nullptr}, detail::VeilPhase::irradiance);
     }
     add(o.omega, o.weight);
   }
@@ -85,8 +85,8 @@ ProbeResult LightField::probe(const Eigen::Vector3d& p,
 // Gauss-Legendre in the angle theta from the lamp: the radiance grows as
 // 1 / theta toward a point lamp, which the solid angle's sin theta cancels.
 // (A set fixed to the zenith, Gauss in cos theta, misses 4 % of E_0 at 1.6 m
-// from a lamp with 16 polar angles.) With the truncated phase functions, as
-// the solve scattered: the direct beams carry the cut peak.
+// from a lamp with 16 polar angles.) With the phase functions less their
+// delta-M peak: the direct beams carry the cut peak.
 void LightField::add_lamp_first(const Eigen::Vector3d& p, int polar, int vehicle, bool objects, double* e_down,
                                 double* e_up, double* e_scalar) const {
   const Shared& s = *shared_;

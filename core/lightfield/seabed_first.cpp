@@ -7,8 +7,8 @@
 // share apart (SolvedBand::seabed_first) and the field computes it here on a
 // lattice finer than the columns: each veiled lamp's light scattered once
 // toward a node, integrated over the sky above it on a set pointed at the
-// lamp, with the truncated phase functions (the cut peak is the direct
-// beam's), as probes integrate it. The objects are left out: frames shade a
+// lamp, with the phase functions less their delta-M peak (the cut peak is
+// the direct beam's), as probes integrate it. The objects are left out: frames shade a
 // point's diffuse light by them apart (surfaces.cpp, open_sky).
 
 #include <algorithm>

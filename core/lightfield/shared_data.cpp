@@ -193,7 +193,7 @@ void LightField::Shared::build_phase_tables(const solver::SolvedVolume& v) {
   }
   kinds = static_cast<int>(kind_phase.size());
   phase.assign(std::size_t(kinds) * kPhaseEntries * stride, 0.0f);
-  phase_truncated.assign(phase.size(), 0.0f);
+  phase_series.assign(phase.size(), 0.0f);
   phase_no_peak.assign(phase.size(), 0.0f);
   std::vector<double> legendre(std::size_t(order) + 1);
   for (int kind = 0; kind < kinds; ++kind) {
@@ -221,7 +221,7 @@ void LightField::Shared::build_phase_tables(const solver::SolvedVolume& v) {
         for (int l = 0; l <= order; ++l)
           p += (2 * l + 1) / (4.0 * kPi) * chi[std::size_t(k)][std::size_t(l)] *
                legendre[std::size_t(l)];
-        phase_truncated[at] = static_cast<float>(p);
+        phase_series[at] = static_cast<float>(p);
       }
     }
   }

@@ -17,7 +17,7 @@
 // D to the ray's origin, as if every point of the ray lay on it (the peak is
 // seen only near the sun's direction, where that holds).
 // The camera's leg keeps K': what scatters in the peak after turning toward
-// the camera still arrives. Probes (VeilPhase::truncated) scatter with the
+// the camera still arrives. Probes (VeilPhase::irradiance) scatter with the
 // truncated phase function and K' on both legs, as the solve does.
 // Each exponent is linear in s, so the integral is closed:
 // exp(-k h0 / mu0) (1 - exp(-alpha t)) / alpha with alpha = K' - k d_z / mu0.
@@ -95,9 +95,9 @@ double spread_peak(const LightField::Shared& sh, std::size_t at0, std::size_t at
 void add_sun_veil(const LightField::Shared& sh, const LightField::Pose& pose, const Ray& ray, InScattered into,
                   VeilPhase phase) {
   if (!sh.sun_split || pose.suns.empty()) return;
-  const bool truncated = phase == VeilPhase::truncated;
+  const bool truncated = phase == VeilPhase::irradiance;
   // The peak is phase - phase_no_peak; phase_no_peak is the whole of it without delta-M.
-  const float* table = truncated ? sh.phase_truncated.data() : sh.phase_no_peak.data();
+  const float* table = truncated ? sh.phase_series.data() : sh.phase_no_peak.data();
   const float* whole = sh.phase.data();
   const int st = sh.stride;
   const double top = sh.grid.origin.z() + sh.grid.extent().z();

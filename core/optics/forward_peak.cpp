@@ -28,7 +28,18 @@ double legendre(int l, double x) {
 DeltaMPeak::DeltaMPeak(const PhaseFunction& p, int order, double f)
     : p_(p), order_(order), f_(std::max(0.0, f)), chi_(p.legendre_moments(order)) {
   if (empty()) return;
-  // What p has above the series in front holds a little more than f (the
+  // The lobe ends where p first falls to the series, on the log grid from
+  // the front (a hair past the smallest angle, where both may be flat).
+  lobe_end_ = 0.5 * kPi;
+  for (int i = 1; i < kAngles; ++i) {
+    const double theta = kSmallest * std::pow(kPi / kSmallest, double(i) / kAngles);
+    if (theta >= lobe_end_) break;
+    if (!(p_.eval_angle(theta) > series(theta))) {
+      lobe_end_ = theta;
+      break;
+    }
+  }
+  // What p has above the series in its lobe holds a little more than f (the
   // series also passes above p there); scaled to hold f, the rest and the
   // peak keep delta-M's split of the light, with K' = c - f b.
   double mass = 0.0;
@@ -40,12 +51,16 @@ DeltaMPeak::DeltaMPeak(const PhaseFunction& p, int order, double f)
   if (mass > f_) scale_ = f_ / mass;
 }
 
-double DeltaMPeak::above_series(double theta) const {
-  if (!(theta < 0.5 * kPi)) return 0.0;
+double DeltaMPeak::series(double theta) const {
   const double mu = std::cos(theta);
-  double series = 0.0;
-  for (int l = 0; l <= order_; ++l) series += (2 * l + 1) / (4 * kPi) * (chi_[std::size_t(l)] - f_) * legendre(l, mu);
-  return std::max(0.0, p_.eval_angle(theta) - series);
+  double s = 0.0;
+  for (int l = 0; l <= order_; ++l) s += (2 * l + 1) / (4 * kPi) * (chi_[std::size_t(l)] - f_) * legendre(l, mu);
+  return s;
+}
+
+double DeltaMPeak::above_series(double theta) const {
+  if (!(theta < lobe_end_)) return 0.0;
+  return std::max(0.0, p_.eval_angle(theta) - series(theta));
 }
 
 double DeltaMPeak::peak(double theta) const { return empty() ? 0.0 : scale_ * above_series(theta); }

@@ -6,10 +6,13 @@
 // turned by a small angle: a frame blurs it (render/peak_blur.h), and a lamp
 // in view becomes a blurred point (docs/renderer.md).
 //
-// The peak here is what p has above the series in the forward hemisphere,
-// max(0, p - (1 - f) p'), and nothing behind (the series dips below zero
-// toward the back for a strongly forward p, and that is not light that goes
-// forward), scaled to hold f: the share K' lets through.
+// The peak here is what p has above the series in its forward lobe,
+// max(0, p - (1 - f) p') from 0 to the first angle where p falls to the
+// series, and nothing beyond, scaled to hold f: the share K' lets through.
+// Beyond that angle the series rings about p, and where it dips below p the
+// light is side scattering, not the peak (at SH order 3, 80 degrees from the
+// forward direction, HG 0.9's series is 5 % of p; counted as peak, the rest
+// kept 5 % of p's light there).
 
 #include <span>
 #include <vector>
@@ -29,6 +32,7 @@ class DeltaMPeak {
   bool empty() const { return !(f_ > 0.0); }
 
  private:
+  double series(double theta) const;  // delta-M's (1 - f) p'
   double above_series(double theta) const;
 
   PhaseFunction p_;
@@ -36,6 +40,7 @@ class DeltaMPeak {
   double f_;
   std::vector<double> chi_;  // p's moments 0..order
   double scale_ = 1.0;
+  double lobe_end_ = 0.0;  // radians: where p first falls to the series
 };
 
 // The peak as a distribution over the scattering angle: the share of its

@@ -93,9 +93,9 @@ std::string frame_hash(const std::string& name, int threads = 2) {
 
 TEST(FramePin, ExampleScenesRenderTheSameBytes) {
   const std::map<std::string, std::string> pinned = {
-      {"auv_survey", "4b05006adbae13c7"},   {"paper_clear_ocean", "f3012a06b9c22578"},
-      {"paper_coastal", "5b7f28525d69c8a5"}, {"shallow_sun", "2b176126caeb546f"},
-      {"turbid_plume", "1f06ae46d4d2f78a"},
+      {"auv_survey", "6c17e1cdd07bf4fa"},   {"paper_clear_ocean", "659f1594528b8e2a"},
+      {"paper_coastal", "88746831abde5b21"}, {"shallow_sun", "2b176126caeb546f"},
+      {"turbid_plume", "67cfc8e3ca2ab4b1"},
   };
   for (const auto& [name, want] : pinned)
     EXPECT_EQ(frame_hash(name), want) << name << ": the frame's bytes changed; if that is meant, re-pin and say why";

@@ -32,12 +32,12 @@ std::string water(double absorption) {
 }
 
 // A 2 m periodic box with one lamp, and the open 10 m box with its 5 x 5 copies.
-solver::SolvedVolume periodic_box(int veil_cells, double absorption = 0.6) {
+solver::SolvedVolume periodic_box(int veil_cells, double absorption = 0.6, int sh_order = 1) {
   return solve_text(water(absorption) + R"(
 domain: {size: [2, 2, 2], origin: [-1, -1, 0], lateral: periodic}
 lights: [{type: point, position: [0.3, -0.2, 1.6], power_w: 20}]
-solver: {grid: [6, 6, 6], directions: S8, sh_order: 1, veil_cells: )" +
-                    std::to_string(veil_cells) + "}\n");
+solver: {grid: [6, 6, 6], directions: S8, sh_order: )" +
+                    std::to_string(sh_order) + ", veil_cells: " + std::to_string(veil_cells) + "}\n");
 }
 
 solver::SolvedVolume open_box_with_copies(double absorption) {
@@ -82,20 +82,31 @@ TEST(LampVeil, PeriodicCopiesAlongARayMatchTheOpenDomainsLamps) {
 
 TEST(LampVeil, TheVeiledAndTheSolvedCopiesAddUpWhateverTheSplit) {
   // How many copies the veil takes changes which part of the first scattering
-  // the solve holds, not the light: at SH order 1 in HG 0.8 water the two
-  // parts are computed differently (exact phase function along the ray, the
-  // truncated one in the solve), so the frames may move by what the truncation
-  // loses, which is bounded here by the veil's share of the radiance; the
-  // probes' irradiances, which integrate both with the truncated phase
-  // function, must agree to the solves' discretisation.
-  const solver::SolvedVolume v0 = periodic_box(0), v1 = periodic_box(1), v2 = periodic_box(2);
-  const lightfield::LightField f0(v0), f1(v1), f2(v2);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.9, 0.9, 0.5), Eigen::Vector3d(-0.5, 0.6, 1.2)}) {
-    const auto a = f0.probe(p, {}, 8), b = f1.probe(p, {}, 8), c = f2.probe(p, {}, 8);
-    EXPECT_NEAR(a.e_scalar[0] / c.e_scalar[0], 1.0, 0.02) << "veil cells 0 against 2 at " << p.transpose();
-    EXPECT_NEAR(b.e_scalar[0] / c.e_scalar[0], 1.0, 0.02) << "veil cells 1 against 2 at " << p.transpose();
-    EXPECT_NEAR(a.e_up[0] / c.e_up[0], 1.0, 0.03) << "E_u, veil cells 0 against 2 at " << p.transpose();
+  // the solve holds, not the light. The two parts are computed differently:
+  // probes scatter the veiled copies' light with the exact phase function less
+  // its delta-M peak, the solve the others' with its truncated series. So the
+  // probes move by the series' error on the copies that change sides, which
+  // must fall with the SH order (HG 0.8: at order 1 the series is negative
+  // toward the back, and E_u moves by 5.5 %, at order 3 by 3.0 %, at 5 by 1.7 %;
+  // measured).
+  double moved[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < 3; ++i) {
+    const int order = 2 * i + 1;
+    const solver::SolvedVolume v0 = periodic_box(0, 0.6, order), v1 = periodic_box(1, 0.6, order),
+                               v2 = periodic_box(2, 0.6, order);
+    const lightfield::LightField f0(v0), f1(v1), f2(v2);
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.9, 0.9, 0.5), Eigen::Vector3d(-0.5, 0.6, 1.2)}) {
+      const auto a = f0.probe(p, {}, 8), b = f1.probe(p, {}, 8), c = f2.probe(p, {}, 8);
+      for (double r : {a.e_scalar[0] / c.e_scalar[0], b.e_scalar[0] / c.e_scalar[0], a.e_up[0] / c.e_up[0],
+                       b.e_up[0] / c.e_up[0]})
+        moved[i] = std::max(moved[i], std::abs(r - 1.0));
+    }
+    std::printf("  SH order %d: the probes move by up to %.4f with the split\n", order, moved[i]);
   }
+  EXPECT_LT(moved[0], 0.08) << "at SH order 1, beyond the series' error on the copies that change sides";
+  EXPECT_LT(moved[1], 0.04) << "at SH order 3, beyond the series' error on the copies that change sides";
+  EXPECT_LT(moved[1], moved[0]) << "the series' error should fall with the order";
+  EXPECT_LT(moved[2], moved[1]) << "the series' error should fall with the order";
 }
 
 TEST(LampVeil, ARayCrossingASideSeesTheNextCellsCopies) {

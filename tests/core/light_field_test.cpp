@@ -245,6 +245,38 @@ solver: {grid: [16, 16, 8], directions: S8, sh_order: 3, tolerance: 1e-5}
       << "the exact first scattering should halve the worst error";
 }
 
+TEST(LightField, ASpotsSideScatteredLightReachesTheSeabedAsTheWaterScattersIt) {
+  // A spot 0.6 m over a black seabed in clear Fournier-Forand water: outside
+  // its cone the seabed is lit by side scattering alone, mostly once. Probes
+  // scatter a lamp's light with the exact phase function less its delta-M
+  // peak; with the solve's truncated series (SH order 3) E_d here was 1.23
+  // times the reference (measured), since the series is not the water's phase
+  // function at any one angle. Nearer the cone's edge the peak's own spread
+  // matters, which delta-M keeps in the beam (0.88 at 0.9 m off the axis);
+  // 1.5 and 1.9 m off are 0.98 and 0.99, hence 5 % beside three standard
+  // errors of the reference.
+  const std::string yaml = R"(
+domain: {size: [4, 4, 3], origin: [-2, -2, 0], lateral: open, top: open}
+spectrum: {bands: [500]}
+water: {absorption: 0.03, scattering: 0.05, phase: fournier_forand}
+seabed: {albedo: 0}
+lights: [{type: spot, position: [0, 0, 0.6], direction: [0, 0, -1], inner_deg: 30, outer_deg: 50, power_w: 100}]
+solver: {quality: default}
+)";
+  const scene::SceneDesc sc = scene::load_scene_string(yaml);
+  const solver::SolvedVolume v = solver::solve(sc, solver::resolve_settings(sc));
+  const lightfield::LightField field(v);
+  reference::ReferenceOptions o;
+  o.paths = 400000;  // the reference within 3-4 %, so that the series' 1.23 fails
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.0, 1.5, 1e-3), Eigen::Vector3d(0.0, 1.9, 1e-3)}) {
+    const auto mc = reference::reference_probe(sc, p, {}, o);
+    const double ref = mc.e_down.mean[0], se = mc.e_down.stderr_[0];
+    const double murk = field.probe(p, {}).e_down[0];
+    std::printf("  E_d at %.1f m off the axis: murk %.4g, reference %.4g +- %.2g\n", p.y(), murk, ref, se);
+    EXPECT_NEAR(murk / ref, 1.0, 3.0 * se / ref + 0.05) << "E_d outside the cone at " << p.transpose();
+  }
+}
+
 TEST(LightField, AHorizontalRayInPeriodicWaterEnds) {
   // A camera looking along a periodic side never leaves the box: the march
   // stops where the water has absorbed the ray, however far that is.
