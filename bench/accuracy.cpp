@@ -7,8 +7,9 @@
 //            [--reference-seconds S | --reference-paths N] [--retry-seconds S2] [--probe-paths N]
 //            [--out DIR] [--check FRAME,IRRADIANCE] [--print]
 // --retry-seconds: a frame reference noisier than the limit at S seconds is traced again, for
-// up to S2 (the same estimator, more paths; retrace_noisy_frame), so that scenes where paths
-// rarely find the light are judged rather than left out.
+// up to S2, when its noise predicts it will come under the limit within S2 (the same
+// estimator, more paths; retrace_noisy_frame), so that scenes where paths rarely find the light
+// are judged rather than left out.
 // --print: the seeds' scene texts (to reproduce one with murk solve / reference).
 // Every scene is measured; a frame, seabed or probe whose reference's relative standard error is
 // above 5 % does not judge the DOM (its error is NaN in the CSV, left out of the summary).
@@ -128,8 +129,9 @@ void trace_points(const scene::SceneDesc& s, const Options& o, bench::Reference&
 // budget its noise says brings it to 0.9 of the limit (noise falls as the
 // square root of the paths; the budget in doublings of the first), then for
 // twice that while still too noisy (rare bright paths make a reference's
-// noise heavy-tailed), up to --retry-seconds. A reference still too noisy
-// leaves its frame out.
+// noise heavy-tailed), up to --retry-seconds. One whose noise predicts more
+// than that is not traced again (the time would be spent on a frame that
+// stays left out); a reference still too noisy leaves its frame out.
 void retrace_noisy_frame(const bench::RandomScene& rs, const scene::SceneDesc& s, const scene::ObjectSet& objects,
                          const Options& o, bench::Reference& ref) {
   const double first_se = ref.frame.relative_stderr();
@@ -305,6 +307,10 @@ Options parse(int argc, char** argv) {
       std::exit(2);
     }
   }
+  if (!(o.reference_seconds > 0.0)) {
+    std::cerr << "accuracy: --reference-seconds must be positive\n";
+    std::exit(2);
+  }
   return o;
 }
 
@@ -376,12 +382,22 @@ int run(const Options& o) {
       }
       rows.push_back(r);
     }
+    const char* what[3] = {"frame", "seabed", "probe"};
     for (int k = 0; k < 3; ++k)
-      if (noisy[k]) left_out[k].push_back(seed);
-    if (noisy[0])
-      std::fprintf(stderr, "  frame left out: the reference's relative standard error is above %.2f\n",
-                   o.max_reference_stderr);
+      if (noisy[k]) {
+        left_out[k].push_back(seed);
+        std::fprintf(stderr, "  %s left out: its reference's relative standard error is above %.2f\n", what[k],
+                     o.max_reference_stderr);
+      }
   }
+  // A check that judged nothing would pass whatever murk did.
+  const std::size_t scenes = o.print_scenes ? 0 : std::size_t(o.last - o.first + 1);
+  for (int k = 0; k < 3 && o.check_frame > 0; ++k)
+    if (scenes > 0 && left_out[k].size() == scenes) {
+      std::fprintf(stderr, "  FAIL: no scene's %s was judged (every reference too noisy)\n",
+                   k == 0 ? "frame" : k == 1 ? "seabed" : "probe");
+      failed = true;
+    }
   std::ofstream csv(o.out_dir + "/accuracy.csv");
   csv << "seed,quality,settings,solve_s,render_s,frame_error,frame_error_raw,frame_bias,seabed_error,probe_error,probe_error_raw,"
          "reference_stderr,estimate_grid_seabed,estimate_grid_water,estimate_directions_seabed,estimate_directions_water,"

@@ -11,6 +11,7 @@ most x, with the preset's target dashed and its 95th percentile marked.
 Errors below 0.1 % are drawn at 0.1 % (the log axis has no zero).
 """
 import csv
+import math
 import sys
 
 import matplotlib
@@ -38,7 +39,7 @@ def main(src, dst):
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6), sharey=True)
     for ax, (column, label) in zip(axes, QUANTITIES):
         for preset, target, colour in PRESETS:
-            errors = sorted(float(r[column]) for r in rows if r["quality"] == preset and r[column] != "nan")
+            errors = sorted(float(r[column]) for r in rows if r["quality"] == preset and not math.isnan(float(r[column])))
             if not errors:
                 continue
             shown = [max(e, FLOOR) for e in errors]
@@ -53,7 +54,7 @@ def main(src, dst):
         ax.set_ylim(0.0, 1.02)
         ax.axhline(0.95, color="grey", linewidth=0.5)
         ax.set_xlabel(f"{label} error (relative RMS, less the reference's noise)")
-        judged = [r for r in rows if r["quality"] == "default" and r[column] != "nan"]
+        judged = [r for r in rows if r["quality"] == "default" and not math.isnan(float(r[column]))]
         ax.set_title(f"{label}, {len(judged)} scenes")
         ax.legend(fontsize=8, loc="lower right")
         ax.grid(True, which="both", linewidth=0.3)

@@ -18,6 +18,7 @@ smaller values are not resolved). The DOM's time covers three bands on two
 threads; the reference's is one band on one thread.
 """
 import csv
+import math
 import statistics
 import sys
 
@@ -33,7 +34,7 @@ def main(path):
     for quality in ("fast", "default", "high"):
         runs = []
         for r in rows:
-            if r["quality"] != quality or r["frame_error"] == "nan":
+            if r["quality"] != quality or math.isnan(float(r["frame_error"])):
                 continue
             error = max(float(r["frame_error"]), FLOOR)
             monte_carlo = (float(r["reference_seconds"]) * FRAME_PIXELS / REFERENCE_PIXELS

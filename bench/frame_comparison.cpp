@@ -65,7 +65,10 @@ ErrorSum point_errors(const std::vector<double>& dom, const std::vector<double>&
 
 double ErrorSum::corrected() const { return r2 > 0 ? std::sqrt(std::max(0.0, d2 - s2) / r2) : 0.0; }
 double ErrorSum::raw() const { return r2 > 0 ? std::sqrt(d2 / r2) : 0.0; }
-double ErrorSum::relative_stderr() const { return r2 > 0 ? std::sqrt(s2 / r2) : 0.0; }
+// An all-dark reference says nothing of the DOM's error: NaN, never sharp.
+double ErrorSum::relative_stderr() const {
+  return r2 > 0 ? std::sqrt(s2 / r2) : std::numeric_limits<double>::quiet_NaN();
+}
 
 bool load_cache(const std::string& path, Reference& r) {
   std::ifstream in(path, std::ios::binary);

@@ -13,8 +13,8 @@
 //   the solved altitude; pitch, roll and altitude changes are not moved;
 // - in a volume with world_split, the world lamps' first scattering the same
 //   way (they stay put), which no SH order carries in forward-peaked water.
-//   Irradiances (probe) integrate that veil with the phase functions truncated
-//   as the solve scattered: its cut peak travels with the direct beams.
+//   Irradiances (probe) integrate that veil with the phase functions less
+//   their delta-M peak: the cut peak travels with the direct beams.
 // The implementation, one concept a file, is mapped in light_field_internal.h.
 
 #include <Eigen/Core>
@@ -161,8 +161,8 @@ class LightField {
   void end_radiance_at(const RayStop& stop, const Eigen::Vector3d& d, int depth, bool with_veil,
                        std::span<float> out) const;
   // Adds the first scattering of veil lamp `lamp`'s copy `copy` (cells from
-  // the lamp; 0 with open sides) arriving at p from `from`, with the truncated
-  // phase functions, and what the water surface reflects of it. `objects`
+  // the lamp; 0 with open sides) arriving at p from `from`, with the phase
+  // functions less their delta-M peak, and what the water surface reflects of it. `objects`
   // false: as if no object stood in the way.
   void veil_into(const Eigen::Vector3d& p, const Eigen::Vector3d& from, int lamp,
                  const Eigen::Vector2i& copy, int depth, float* out, bool objects = true) const;

@@ -359,7 +359,7 @@ struct InScattered {
 // exact ones less their delta-M peak, since a lamp's lit water subtends a
 // few scattering angles from a point and the solve's truncated series is not
 // the water's phase function at any one of them (Fournier-Forand at SH order
-// 3 sends 1.3 times the light out of a spot's cone); the sun's with the
+// 3 sends 1.2 times the light out of a spot's cone); the sun's with the
 // series, whose plane beam is integrated over whole hemispheres of angles,
 // consistently with the solve's higher orders (docs/solver.md).
 enum class VeilPhase { exact, no_peak, irradiance };

@@ -43,8 +43,9 @@ ProbeResult LightField::probe(const Eigen::Vector3d& p,
   // the stored sources and the surfaces.
   // The sun's first scattering (sun_split) with the truncated phase functions,
   // as the solve scattered: its cut peak travels with the direct beam. With
-  // periodic sides, so are the veiled lamps' copies beyond `near` cells of p,
-  // far enough for this set (the nearer ones get their own sets below).
+  // periodic sides, the veiled lamps' copies beyond `near` cells of p too,
+  // with p less its peak (VeilPhase::irradiance), far enough for this set
+  // (the nearer ones get their own sets below).
   const Shared& s = *shared_;
   const bool periodic = s.bounds.periodic_x || s.bounds.periodic_y;
   const int near = periodic ? s.veil_cells + 1 : 0;

@@ -11,7 +11,7 @@
 // series, and nothing beyond, scaled to hold f: the share K' lets through.
 // Beyond that angle the series rings about p, and where it dips below p the
 // light is side scattering, not the peak (at SH order 3, 80 degrees from the
-// forward direction, HG 0.9's series is 5 % of p; counted as peak, the rest
+// forward direction, HG 0.9's series is -5 % of p; counted as peak, the rest
 // kept 5 % of p's light there).
 
 #include <span>

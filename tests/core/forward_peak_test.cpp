@@ -48,19 +48,18 @@ TEST(DeltaMPeak, IsTheForwardLobeAlone) {
   // cut at the lobe's end, HG 0.9's rest at SH order 3 was 5 % of p at 80
   // degrees, and at order 7 71 % of it at 40 degrees (Fournier-Forand and
   // Petzold alike). The peak must still hold the cut share.
-  const double g = 0.9;
-  const PhaseFunction p = PhaseFunction::henyey_greenstein(g);
-  for (int order : {3, 7, 11}) {
-    const double f = std::pow(g, order + 1);
-    const DeltaMPeak peak(p, order, f);
-    for (double deg = 35.0; deg < 180.0; deg += 5.0) {
-      const double theta = deg * kPi / 180.0;
-      EXPECT_EQ(peak.rest(theta), p.eval_angle(theta)) << "order " << order << ", " << deg << " degrees";
+  for (const PhaseFunction& p : {PhaseFunction::henyey_greenstein(0.9), PhaseFunction::petzold()})
+    for (int order : {3, 7, 11}) {
+      const double f = p.legendre_moments(order + 1)[std::size_t(order) + 1];
+      const DeltaMPeak peak(p, order, f);
+      for (double deg = 35.0; deg < 180.0; deg += 5.0) {
+        const double theta = deg * kPi / 180.0;
+        EXPECT_EQ(peak.rest(theta), p.eval_angle(theta)) << "order " << order << ", " << deg << " degrees";
+      }
+      const double mass = solid_integral([&](double t) { return peak.peak(t); }, 1e-7, kPi);
+      EXPECT_NEAR(mass, f, 0.005 * f) << "order " << order << ": the peak holds the cut share";
+      EXPECT_GT(peak.peak(0.01), 0.0) << "order " << order << ": the lobe is in front";
     }
-    const double mass = solid_integral([&](double t) { return peak.peak(t); }, 1e-7, kPi);
-    EXPECT_NEAR(mass, f, 0.005 * f) << "order " << order << ": the peak holds the cut share";
-    EXPECT_GT(peak.peak(0.01), 0.0) << "order " << order << ": the lobe is in front";
-  }
 }
 
 TEST(DeltaMPeak, RestIsNonNegativeAndAddsUpToP) {

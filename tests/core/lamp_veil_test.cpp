@@ -80,14 +80,14 @@ TEST(LampVeil, PeriodicCopiesAlongARayMatchTheOpenDomainsLamps) {
   }
 }
 
-TEST(LampVeil, TheVeiledAndTheSolvedCopiesAddUpWhateverTheSplit) {
+TEST(LampVeil, TheSplitMovesTheProbesByTheSeriesErrorAloneWhichFallsWithTheOrder) {
   // How many copies the veil takes changes which part of the first scattering
   // the solve holds, not the light. The two parts are computed differently:
   // probes scatter the veiled copies' light with the exact phase function less
   // its delta-M peak, the solve the others' with its truncated series. So the
   // probes move by the series' error on the copies that change sides, which
   // must fall with the SH order (HG 0.8: at order 1 the series is negative
-  // toward the back, and E_u moves by 5.5 %, at order 3 by 3.0 %, at 5 by 1.7 %;
+  // toward the back, and E_u moves by 5.5 %, at order 3 by 2.0 %, at 5 by 1.0 %;
   // measured).
   double moved[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < 3; ++i) {
@@ -107,6 +107,7 @@ TEST(LampVeil, TheVeiledAndTheSolvedCopiesAddUpWhateverTheSplit) {
   EXPECT_LT(moved[1], 0.04) << "at SH order 3, beyond the series' error on the copies that change sides";
   EXPECT_LT(moved[1], moved[0]) << "the series' error should fall with the order";
   EXPECT_LT(moved[2], moved[1]) << "the series' error should fall with the order";
+  EXPECT_LT(moved[2], 0.025) << "at SH order 5, beyond the series' error on the copies that change sides";
 }
 
 TEST(LampVeil, ARayCrossingASideSeesTheNextCellsCopies) {

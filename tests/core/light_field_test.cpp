@@ -253,8 +253,8 @@ TEST(LightField, ASpotsSideScatteredLightReachesTheSeabedAsTheWaterScattersIt) {
   // times the reference (measured), since the series is not the water's phase
   // function at any one angle. Nearer the cone's edge the peak's own spread
   // matters, which delta-M keeps in the beam (0.88 at 0.9 m off the axis);
-  // 1.5 and 1.9 m off are 0.98 and 0.99, hence 5 % beside three standard
-  // errors of the reference.
+  // 1.5 and 1.9 m off are 0.98 and 0.99 (1.01 and 1.02 against this seeded
+  // reference), hence 5 % beside two of its standard errors.
   const std::string yaml = R"(
 domain: {size: [4, 4, 3], origin: [-2, -2, 0], lateral: open, top: open}
 spectrum: {bands: [500]}
@@ -267,13 +267,13 @@ solver: {quality: default}
   const solver::SolvedVolume v = solver::solve(sc, solver::resolve_settings(sc));
   const lightfield::LightField field(v);
   reference::ReferenceOptions o;
-  o.paths = 400000;  // the reference within 3-4 %, so that the series' 1.23 fails
+  o.paths = 400000;  // the reference within 3-4 %, so that the series' 1.23 fails by far
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.0, 1.5, 1e-3), Eigen::Vector3d(0.0, 1.9, 1e-3)}) {
     const auto mc = reference::reference_probe(sc, p, {}, o);
     const double ref = mc.e_down.mean[0], se = mc.e_down.stderr_[0];
     const double murk = field.probe(p, {}).e_down[0];
     std::printf("  E_d at %.1f m off the axis: murk %.4g, reference %.4g +- %.2g\n", p.y(), murk, ref, se);
-    EXPECT_NEAR(murk / ref, 1.0, 3.0 * se / ref + 0.05) << "E_d outside the cone at " << p.transpose();
+    EXPECT_NEAR(murk / ref, 1.0, 2.0 * se / ref + 0.05) << "E_d outside the cone at " << p.transpose();
   }
 }
 
