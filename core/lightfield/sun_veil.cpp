@@ -95,9 +95,10 @@ double spread_peak(const LightField::Shared& sh, std::size_t at0, std::size_t at
 void add_sun_veil(const LightField::Shared& sh, const LightField::Pose& pose, const Ray& ray, InScattered into,
                   VeilPhase phase) {
   if (!sh.sun_split || pose.suns.empty()) return;
-  const bool truncated = phase == VeilPhase::irradiance;
+  // Irradiances scatter with the series and leave the peak to the direct beam.
+  const bool irradiance = phase == VeilPhase::irradiance;
   // The peak is phase - phase_no_peak; phase_no_peak is the whole of it without delta-M.
-  const float* table = truncated ? sh.phase_series.data() : sh.phase_no_peak.data();
+  const float* table = irradiance ? sh.phase_series.data() : sh.phase_no_peak.data();
   const float* whole = sh.phase.data();
   const int st = sh.stride;
   const double top = sh.grid.origin.z() + sh.grid.extent().z();
@@ -122,7 +123,7 @@ void add_sun_veil(const LightField::Shared& sh, const LightField::Pose& pose, co
       const double kt = double(sh.kt[k]);
       double out = 0.0, rate = 0.0;
       leg.add(beam * lerp_rest, kt, kt, out, rate);
-      if (!truncated) {
+      if (!irradiance) {
         const double peak = spread_peak(sh, at0, at1, fu, k, std::max(0.0, lerp_whole - lerp_rest),
                                         (double(sh.c[k]) - kt) * h0 / mu0);
         leg.add(beam * peak, kt, double(sh.c[k]), out, rate);

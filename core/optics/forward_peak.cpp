@@ -13,6 +13,9 @@ constexpr double kSmallest = 1e-7;  // radians
 constexpr int kMaxMoment = 1024;    // the convolutions' series
 constexpr double kSmallMoment = 1e-6;  // m_l^2: where the series of n >= 2 has converged
 
+// Edge i of the constructor's log grid of kAngles bins from kSmallest to pi.
+double log_edge(int i) { return kSmallest * std::pow(kPi / kSmallest, double(i) / kAngles); }
+
 double legendre(int l, double x) {
   double p0 = 1.0, p1 = x;
   if (l == 0) return p0;
@@ -32,7 +35,7 @@ DeltaMPeak::DeltaMPeak(const PhaseFunction& p, int order, double f)
   // the front (a hair past the smallest angle, where both may be flat).
   lobe_end_ = 0.5 * kPi;
   for (int i = 1; i < kAngles; ++i) {
-    const double theta = kSmallest * std::pow(kPi / kSmallest, double(i) / kAngles);
+    const double theta = log_edge(i);
     if (theta >= lobe_end_) break;
     if (!(p_.eval_angle(theta) > series(theta))) {
       lobe_end_ = theta;
@@ -46,8 +49,7 @@ DeltaMPeak::DeltaMPeak(const PhaseFunction& p, int order, double f)
   // above p, so it is left as it is and the beam carries a little more.
   double mass = 0.0;
   for (int i = 0; i < kAngles; ++i) {
-    const double lo = kSmallest * std::pow(kPi / kSmallest, double(i) / kAngles);
-    const double hi = kSmallest * std::pow(kPi / kSmallest, double(i + 1) / kAngles);
+    const double lo = log_edge(i), hi = log_edge(i + 1);
     mass += above_series(std::sqrt(lo * hi)) * 2.0 * kPi * (std::cos(lo) - std::cos(hi));
   }
   if (mass > f_) scale_ = f_ / mass;
